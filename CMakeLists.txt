@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.20)
+project(sixdof VERSION 0.1.0 LANGUAGES C CXX)  # C is needed by FindHDF5
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(SIXDOF_BUILD_TESTS "Build the GoogleTest suite" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(TBB REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(CLI11 REQUIRED)
+find_package(pugixml REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+# Where the NESC data lives when neither --data nor $SIXDOF_DATA is given:
+# ../shared/nesc next to the checkout.
+set(SIXDOF_DEFAULT_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/nesc" CACHE PATH "Default NESC data directory")
+set(SIXDOF_CASES_DIR "${CMAKE_SOURCE_DIR}/reference/cases" CACHE PATH "Scenario catalog directory")
+
+add_subdirectory(core)
+add_subdirectory(reference)
+add_subdirectory(outputs)
+add_subdirectory(sweeps)
+add_subdirectory(batch)
+add_subdirectory(cli)
+
+if(SIXDOF_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

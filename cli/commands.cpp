@@ -1,0 +1,206 @@
+#include "cli/commands.hpp"
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "batch/case_runner.hpp"
+#include "outputs/hdf5_store.hpp"
+#include "outputs/nesc_csv_writer.hpp"
+#include "reference/catalog.hpp"
+#include "reference/comparison.hpp"
+#include "reference/data_dir.hpp"
+#include "reference/nesc_csv.hpp"
+#include "sweeps/variant_options.hpp"
+
+namespace sixdof::cli {
+namespace fs = std::filesystem;
+namespace {
+
+fs::path cases_dir(const CommonOptions& opt) {
+  if (opt.cases_dir) return *opt.cases_dir;
+  if (const char* env = std::getenv("SIXDOF_CASES"); env && *env) return env;
+  return SIXDOF_CASES_DIR;
+}
+
+RunSettings run_settings(const CommonOptions& opt) {
+  RunSettings s;
+  s.integrator = integrator_from_name(opt.integrator);
+  if (!(opt.step_s > 0.0)) throw std::invalid_argument("--step must be positive");
+  s.step_s = opt.step_s;
+  s.atmosphere = sweeps::parse_atmosphere_form(opt.atmosphere);
+  s.gravity_direction = sweeps::parse_gravity_direction(opt.gravity_direction);
+  return s;
+}
+
+std::vector<const Scenario*> select(const reference::Catalog& catalog, const std::vector<std::string>& ids) {
+  std::vector<const Scenario*> out;
+  for (const std::string& id : ids) {
+    const Scenario& s = catalog.find(id);
+    if (!s.runnable) throw std::invalid_argument("case " + id + " is defined but not runnable yet: " + s.not_runnable_reason);
+    out.push_back(&s);
+  }
+  return out;
+}
+
+void make_out_dir(const fs::path& out) {
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec || !fs::is_directory(out)) throw std::runtime_error(out.string() + ": cannot create output directory: " + ec.message());
+}
+
+// Writes OUT/<id>.csv and OUT/<id>.h5. A failed run still writes what it
+// recorded before failing, with its status, so nothing computed is lost.
+void write_outputs(const batch::CaseRun& run, const fs::path& out, const fs::path& data_dir) {
+  const Scenario& s = *run.scenario;
+  outputs::write_nesc_csv(out / (s.id + ".csv"), run.result.history);
+  outputs::write_time_history_h5(out / (s.id + ".h5"), run.result.history,
+                                 {{"case_id", s.id},
+                                  {"title", s.title},
+                                  {"sixdof_version", SIXDOF_VERSION},
+                                  {"run_settings", sweeps::describe(run.settings)},
+                                  {"status", run.result.status},
+                                  {"data_dir", data_dir.string()},
+                                  {"scenario_file", s.file.string()},
+                                  {"scenario_toml", s.source_text}});
+}
+
+std::vector<std::pair<std::string, TimeHistory>> load_sims(const fs::path& data_dir, const Scenario& s) {
+  std::vector<std::pair<std::string, TimeHistory>> sims;
+  if (!s.nesc_folder) return sims;
+  for (const reference::SimFile& f : reference::find_sim_files(data_dir, *s.nesc_folder))
+    sims.emplace_back(f.sim, reference::read_nesc_csv(f.file));
+  return sims;
+}
+
+struct Tally {
+  int inside = 0, outside = 0, no_family = 0, no_reference = 0;
+};
+
+Tally tally(const std::vector<reference::CaseComparison>& cmp) {
+  Tally t;
+  for (const auto& c : cmp) {
+    if (!c.has_reference) ++t.no_reference;
+    for (const auto& sig : c.signals) {
+      using V = reference::SignalComparison::Verdict;
+      if (sig.verdict == V::Inside) ++t.inside;
+      else if (sig.verdict == V::Outside) ++t.outside;
+      else ++t.no_family;
+    }
+  }
+  return t;
+}
+
+void write_summary(const fs::path& file, const std::vector<reference::CaseComparison>& cmp) {
+  const fs::path tmp = file.string() + ".tmp";
+  {
+    std::ofstream o(tmp);
+    reference::write_summary_csv(o, cmp);
+    o.flush();
+    if (!o) throw std::runtime_error(file.string() + ": cannot write summary");
+  }
+  fs::rename(tmp, file);
+}
+
+int run_and_report(const CommonOptions& opt, const std::vector<const Scenario*>& scenarios,
+                   const std::optional<fs::path>& out, bool compare, bool require_inside) {
+  const fs::path data_dir = reference::resolve_data_dir(opt.data_dir, SIXDOF_DEFAULT_DATA_DIR);
+  const RunSettings settings = run_settings(opt);
+  if (out) make_out_dir(*out);
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<batch::CaseRun> runs = batch::run_cases(scenarios, settings, data_dir);
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  int failed = 0;
+  std::vector<reference::CaseComparison> cmp;
+  for (const batch::CaseRun& run : runs) {
+    if (!run.result.ok) {
+      ++failed;
+      std::cerr << "sixdof: case " << run.scenario->id << " failed: " << run.result.status << "\n";
+    }
+    if (out) write_outputs(run, *out, data_dir);
+    if (!opt.quiet)
+      std::cout << run.scenario->id << ": " << run.result.status << " (" << run.result.history.rows() << " records"
+                << (out ? ", " + (*out / (run.scenario->id + ".csv")).string() : std::string()) << ")\n";
+    if (compare) cmp.push_back(reference::compare_case(run.scenario->id, run.result.history, load_sims(data_dir, *run.scenario)));
+  }
+  if (!opt.quiet)
+    std::cout << runs.size() << " case(s), " << sweeps::describe(settings) << ", " << std::fixed << std::setprecision(2)
+              << wall_s << " s wall\n";
+  if (!compare) return failed ? 1 : 0;
+
+  reference::print_comparison_table(std::cout, cmp);
+  if (out) write_summary(*out / "summary.csv", cmp);
+  const Tally t = tally(cmp);
+  std::cout << "signals inside the family: " << t.inside << ", outside: " << t.outside
+            << ", without a family (single SIM or not recorded): " << t.no_family
+            << "; cases without reference data: " << t.no_reference << "\n";
+  if (failed) return 1;
+  return require_inside && t.outside > 0 ? 3 : 0;
+}
+
+}  // namespace
+
+int cmd_cases(const CommonOptions& opt) {
+  const reference::Catalog catalog = reference::Catalog::load(cases_dir(opt));
+  for (const Scenario& s : catalog.all()) {
+    std::cout << std::left << std::setw(12) << s.id << std::setw(13) << (s.runnable ? "runnable" : "not yet")
+              << s.title << "\n";
+    if (!opt.quiet) {
+      std::cout << std::setw(25) << "" << "verifies: " << s.verifies << "\n";
+      if (!s.runnable) std::cout << std::setw(25) << "" << "why not yet: " << s.not_runnable_reason << "\n";
+    }
+  }
+  return 0;
+}
+
+int cmd_run(const CommonOptions& opt, const std::vector<std::string>& ids, const std::string& out_dir) {
+  const reference::Catalog catalog = reference::Catalog::load(cases_dir(opt));
+  return run_and_report(opt, select(catalog, ids), fs::path(out_dir), false, false);
+}
+
+int cmd_check(const CommonOptions& opt, const std::string& out_dir, bool require_inside) {
+  const reference::Catalog catalog = reference::Catalog::load(cases_dir(opt));
+  return run_and_report(opt, catalog.runnable(), fs::path(out_dir), true, require_inside);
+}
+
+int cmd_compare(const CommonOptions& opt, std::vector<std::string> ids, bool all,
+                const std::optional<std::string>& results_dir, const std::optional<std::string>& out_dir) {
+  const reference::Catalog catalog = reference::Catalog::load(cases_dir(opt));
+  if (all == !ids.empty()) throw std::invalid_argument("compare: give case ids or --all (not both)");
+  std::vector<const Scenario*> scenarios;
+  if (all) {
+    scenarios = catalog.runnable();
+  } else {
+    for (const std::string& id : ids) scenarios.push_back(&catalog.find(id));
+  }
+  if (!results_dir) {
+    return run_and_report(opt, all ? scenarios : select(catalog, ids),
+                          out_dir ? std::optional<fs::path>(*out_dir) : std::nullopt, true, false);
+  }
+  // Compare someone else's NESC-format results: DIR/<case-id>.csv.
+  const fs::path data_dir = reference::resolve_data_dir(opt.data_dir, SIXDOF_DEFAULT_DATA_DIR);
+  std::vector<reference::CaseComparison> cmp;
+  for (const Scenario* s : scenarios) {
+    const fs::path file = fs::path(*results_dir) / (s->id + ".csv");
+    if (!fs::exists(file)) {
+      std::cerr << "sixdof: " << file.string() << ": no results file for case " << s->id << ", skipped\n";
+      continue;
+    }
+    cmp.push_back(reference::compare_case(s->id, reference::read_nesc_csv(file), load_sims(data_dir, *s)));
+  }
+  reference::print_comparison_table(std::cout, cmp);
+  if (out_dir) {
+    make_out_dir(*out_dir);
+    write_summary(fs::path(*out_dir) / "summary.csv", cmp);
+  }
+  const Tally t = tally(cmp);
+  std::cout << "signals inside the family: " << t.inside << ", outside: " << t.outside << "\n";
+  return 0;
+}
+
+}  // namespace sixdof::cli

@@ -1,0 +1,168 @@
+// Explicit one-step integrators over a derivative functor
+//     f(double t, const X& x, X& dxdt)
+// X is a fixed-size Eigen vector (no heap use). A stepper owns only scratch
+// stages, so one instance per task; it keeps no history between steps.
+// Each Butcher tableau is written in the doc comment of its stepper.
+#pragma once
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace sixdof {
+
+enum class IntegratorKind { Euler, Rk2Heun, Rk4, DormandPrince54 };
+IntegratorKind integrator_from_name(const std::string& name);  // "euler" | "rk2" | "rk4" | "dp54"
+std::string integrator_name(IntegratorKind kind);
+int integrator_order(IntegratorKind kind);
+
+// Forward Euler:   0 |
+//                  --+--
+//                    | 1
+template <class X>
+struct EulerStepper {
+  static constexpr int kOrder = 1;
+  X k1;
+  template <class F>
+  void step(F& f, double t, X& x, double h) {
+    f(t, x, k1);
+    x += h * k1;
+  }
+};
+
+// Heun's method (explicit trapezoid):  0 |
+//                                      1 | 1
+//                                      --+---------
+//                                        | 1/2 1/2
+template <class X>
+struct Rk2HeunStepper {
+  static constexpr int kOrder = 2;
+  X k1, k2, xt;
+  template <class F>
+  void step(F& f, double t, X& x, double h) {
+    f(t, x, k1);
+    xt = x + h * k1;
+    f(t + h, xt, k2);
+    x += (0.5 * h) * (k1 + k2);
+  }
+};
+
+// Classical Runge-Kutta:  0   |
+//                         1/2 | 1/2
+//                         1/2 | 0   1/2
+//                         1   | 0   0   1
+//                         ----+----------------
+//                             | 1/6 1/3 1/3 1/6
+template <class X>
+struct Rk4Stepper {
+  static constexpr int kOrder = 4;
+  X k1, k2, k3, k4, xt;
+  template <class F>
+  void step(F& f, double t, X& x, double h) {
+    f(t, x, k1);
+    xt = x + (0.5 * h) * k1;
+    f(t + 0.5 * h, xt, k2);
+    xt = x + (0.5 * h) * k2;
+    f(t + 0.5 * h, xt, k3);
+    xt = x + h * k3;
+    f(t + h, xt, k4);
+    x += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+  }
+};
+
+// Error control policy for embedded pairs: mixed absolute/relative RMS norm,
+// step factor safety * err^(-1/(q+1)) clamped to [min_factor, max_factor].
+struct ErrorControl {
+  double rtol = 1e-10;
+  double atol = 1e-10;
+  double safety = 0.9;
+  double min_factor = 0.2;
+  double max_factor = 5.0;
+  double min_step_s = 1e-9;  // below this the variant fails ("step rejected below the minimum")
+  double max_step_s = 1.0;
+};
+
+struct StepRejectedBelowMinimum : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Dormand & Prince (1980) RK5(4)7M, 5th-order solution propagated:
+//  0    |
+//  1/5  | 1/5
+//  3/10 | 3/40        9/40
+//  4/5  | 44/45      -56/15       32/9
+//  8/9  | 19372/6561 -25360/2187  64448/6561 -212/729
+//  1    | 9017/3168  -355/33      46732/5247  49/176  -5103/18656
+//  1    | 35/384      0           500/1113    125/192 -2187/6784    11/84
+//  -----+-----------------------------------------------------------------------
+//  b5   | 35/384      0           500/1113    125/192 -2187/6784    11/84    0
+//  b4   | 5179/57600  0           7571/16695  393/640 -92097/339200 187/2100 1/40
+template <class X>
+struct DormandPrince54Stepper {
+  static constexpr int kOrder = 5;
+  X k1, k2, k3, k4, k5, k6, k7, xt, x5, err;
+  // One attempt from (t, x) with step h. On success x is advanced and true is
+  // returned; h_next is the proposed next step either way.
+  template <class F>
+  bool try_step(F& f, double t, X& x, double h, const ErrorControl& ec, double& h_next) {
+    f(t, x, k1);
+    xt = x + h * (1.0 / 5.0) * k1;
+    f(t + h / 5.0, xt, k2);
+    xt = x + h * ((3.0 / 40.0) * k1 + (9.0 / 40.0) * k2);
+    f(t + 0.3 * h, xt, k3);
+    xt = x + h * ((44.0 / 45.0) * k1 - (56.0 / 15.0) * k2 + (32.0 / 9.0) * k3);
+    f(t + 0.8 * h, xt, k4);
+    xt = x + h * ((19372.0 / 6561.0) * k1 - (25360.0 / 2187.0) * k2 + (64448.0 / 6561.0) * k3 -
+                  (212.0 / 729.0) * k4);
+    f(t + h * 8.0 / 9.0, xt, k5);
+    xt = x + h * ((9017.0 / 3168.0) * k1 - (355.0 / 33.0) * k2 + (46732.0 / 5247.0) * k3 +
+                  (49.0 / 176.0) * k4 - (5103.0 / 18656.0) * k5);
+    f(t + h, xt, k6);
+    x5 = x + h * ((35.0 / 384.0) * k1 + (500.0 / 1113.0) * k3 + (125.0 / 192.0) * k4 -
+                  (2187.0 / 6784.0) * k5 + (11.0 / 84.0) * k6);
+    f(t + h, x5, k7);
+    err = h * ((35.0 / 384.0 - 5179.0 / 57600.0) * k1 + (500.0 / 1113.0 - 7571.0 / 16695.0) * k3 +
+               (125.0 / 192.0 - 393.0 / 640.0) * k4 + (-2187.0 / 6784.0 + 92097.0 / 339200.0) * k5 +
+               (11.0 / 84.0 - 187.0 / 2100.0) * k6 - (1.0 / 40.0) * k7);
+    double sum = 0.0;
+    for (int i = 0; i < x.size(); ++i) {
+      const double scale = ec.atol + ec.rtol * std::max(std::abs(x(i)), std::abs(x5(i)));
+      const double e = err(i) / scale;
+      sum += e * e;
+    }
+    const double en = std::sqrt(sum / static_cast<double>(x.size()));
+    const double factor = en == 0.0 ? ec.max_factor
+                                    : std::clamp(ec.safety * std::pow(en, -1.0 / kOrder), ec.min_factor,
+                                                 ec.max_factor);
+    h_next = std::min(h * factor, ec.max_step_s);
+    if (!(en <= 1.0)) return false;  // also rejects NaN
+    x = x5;
+    return true;
+  }
+};
+
+// Advances (t, x) to t_end with the adaptive stepper; the last step is
+// shortened to land on t_end exactly. `project` is applied after every
+// accepted step (attitude renormalisation). h carries the step proposal.
+template <class X, class F, class P>
+void advance_adaptive(DormandPrince54Stepper<X>& st, F& f, P& project, double& t, X& x, double t_end,
+                      const ErrorControl& ec, double& h) {
+  while (t < t_end) {
+    const double remaining = t_end - t;
+    const bool last = h >= remaining;
+    const double h_try = last ? remaining : h;
+    double h_next = h_try;
+    if (st.try_step(f, t, x, h_try, ec, h_next)) {
+      t = last ? t_end : t + h_try;
+      project(x);
+      if (!last || h_next < h) h = h_next;
+    } else {
+      h = h_next;
+      if (h < ec.min_step_s)
+        throw StepRejectedBelowMinimum("adaptive step " + std::to_string(h) + " s fell below the minimum " +
+                                       std::to_string(ec.min_step_s) + " s");
+    }
+  }
+}
+
+}  // namespace sixdof

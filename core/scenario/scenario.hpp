@@ -1,0 +1,52 @@
+// A check case as sixdof runs it: environment, vehicle and initial state, in
+// SI. Built from a scenario file (reference/catalog.hpp reads them); units
+// from the file are converted at that edge.
+#pragma once
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/atmosphere/wind.hpp"
+#include "core/earth/ellipsoid.hpp"
+#include "core/gravitation/gravitation.hpp"
+#include "core/math/rotations.hpp"
+
+namespace sixdof {
+
+enum class BodyRateReference { Inertial, Earth };
+
+struct InitialConditions {
+  Geodetic position;                    // geodetic latitude, longitude, height above the ellipsoid
+  Vector3 v_EB_N_m_s = Vector3::Zero(); // velocity relative to the Earth, local NED
+  EulerAngles attitude_BN;              // 3-2-1 Euler angles from local NED to body
+  Vector3 w_B_rad_s = Vector3::Zero();  // body rates, body axes, relative to `rate_reference`
+  BodyRateReference rate_reference = BodyRateReference::Inertial;
+};
+
+struct Scenario {
+  // Catalog entry
+  std::string id;                       // e.g. "atmos-09"
+  std::string title;
+  std::string verifies;
+  std::string category;                 // "atmospheric" | "orbital"
+  bool runnable = false;
+  std::string not_runnable_reason;
+  std::optional<std::string> nesc_folder;  // reference-data folder under <data>/atmospheric/
+  double duration_s = 0.0;
+  double record_interval_s = 0.1;
+  std::filesystem::path file;           // the scenario file it came from
+  std::string source_text;              // its full text (stored with every result)
+
+  // Definition (meaningful when runnable)
+  EarthModel earth = wgs84_rotating();
+  GravitationModel gravitation = GravitationModel::J2;
+  WindModel wind;
+  std::string aero_model;               // DAVE-ML path relative to <data>/models/
+  std::string inertia_model;
+  std::vector<std::pair<std::string, double>> aero_overrides;  // varID = value
+  InitialConditions initial;
+};
+
+}  // namespace sixdof

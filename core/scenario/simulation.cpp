@@ -1,0 +1,156 @@
+#include "core/scenario/simulation.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "core/recording/signals.hpp"
+
+namespace sixdof {
+
+Vehicle load_vehicle(const Scenario& s, const std::filesystem::path& data_dir) {
+  const std::filesystem::path models = data_dir / "models";
+  return Vehicle{load_mass_properties(models / s.inertia_model),
+                 CoefficientAero::load(models / s.aero_model, s.aero_overrides)};
+}
+
+AtmosphericFlight::AtmosphericFlight(const Scenario& scenario, const Vehicle& vehicle, const RunSettings& settings)
+    : scenario_(scenario), vehicle_(vehicle), atmosphere_(settings.atmosphere) {
+  gravity_.model = scenario.gravitation;
+  gravity_.direction = settings.gravity_direction;
+  inertia_inv_B_ = vehicle.mass.inertia_B_kg_m2.inverse();
+  aero_ws_ = vehicle.aero.make_workspace();
+}
+
+State13 AtmosphericFlight::initial_state() const {
+  const EarthModel& earth = scenario_.earth;
+  const InitialConditions& ic = scenario_.initial;
+  // ECI and ECEF coincide at t = 0 (Earth rotation angle 0, CASES.md §0 r15).
+  const Vector3 r_E = ecef_from_geodetic(earth, ic.position);
+  const Matrix3 R_NE = dcm_ned_from_ecef(ic.position.lat_rad, ic.position.lon_rad);
+  const Vector3 v_I = R_NE.transpose() * ic.v_EB_N_m_s + earth.omega_IE_E().cross(r_E);
+  const Matrix3 R_BE = dcm_from_euler321(ic.attitude_BN) * R_NE;
+  const Quaternion q_IB(R_BE.transpose());
+  Vector3 w_IB_B = ic.w_B_rad_s;
+  if (ic.rate_reference == BodyRateReference::Earth) w_IB_B += R_BE * earth.omega_IE_E();
+  return pack_state(r_E, v_I, q_IB.normalized(), w_IB_B);
+}
+
+void AtmosphericFlight::evaluate(double t, const State13& x, Observation& o) {
+  const EarthModel& earth = scenario_.earth;
+  const Vector3 omega_IE = earth.omega_IE_E();  // same components in I and E (common z axis)
+  o.t_s = t;
+  o.r_EB_I = StateView::r_EB_I(x);
+  o.v_EB_I = StateView::v_EB_I(x);
+  o.w_IB_B = StateView::w_IB_B(x);
+  const Matrix3 R_EI = rotation_z_passive(earth.omega_rad_s * t);
+  o.r_EB_E = R_EI * o.r_EB_I;
+  o.position = geodetic_from_ecef(earth, o.r_EB_E);
+  const Matrix3 R_NE = dcm_ned_from_ecef(o.position.lat_rad, o.position.lon_rad);
+  o.v_EB_N = R_NE * (R_EI * (o.v_EB_I - omega_IE.cross(o.r_EB_I)));
+  const Matrix3 R_BI = StateView::q_IB(x).toRotationMatrix().transpose();
+  o.R_BN = R_BI * R_EI.transpose() * R_NE.transpose();
+
+  o.air_state = atmosphere_.at(o.position.h_m);
+  const Vector3 v_air_N = o.v_EB_N - scenario_.wind.velocity_N(o.position.h_m);
+  AirData& air = o.air;
+  air.v_air_B_m_s = o.R_BN * v_air_N;
+  air.tas_m_s = air.v_air_B_m_s.norm();
+  air.alpha_rad = std::atan2(air.v_air_B_m_s.z(), air.v_air_B_m_s.x());
+  air.beta_rad = air.tas_m_s > 0.0 ? std::asin(air.v_air_B_m_s.y() / air.tas_m_s) : 0.0;
+  air.mach = air.tas_m_s / o.air_state.speed_of_sound_m_s;
+  air.qbar_Pa = 0.5 * o.air_state.density_kg_m3 * air.tas_m_s * air.tas_m_s;
+  // The air mass turns with the Earth: body rate relative to it is w_EB.
+  air.w_air_B_rad_s = o.w_IB_B - R_BI * omega_IE;
+
+  o.aero_Mrc = vehicle_.aero.loads(air, aero_ws_);
+  // M_cm = M_mrc + r_(cm->mrc) x F = M_mrc - r_(mrc->cm) x F
+  o.aero_moment_Cm_B_Nm = o.aero_Mrc.moment_Mrc_B_Nm - vehicle_.mass.r_MrcToCm_B_m.cross(o.aero_Mrc.force_B_N);
+  o.g_I = R_EI.transpose() * gravity_.acceleration_E(o.r_EB_E);
+  o.a_EB_I = o.g_I + R_BI.transpose() * o.aero_Mrc.force_B_N / vehicle_.mass.mass_kg;
+}
+
+void AtmosphericFlight::operator()(double t, const State13& x, State13& dxdt) {
+  Observation o;
+  evaluate(t, x, o);
+  dxdt = rigid_body_derivative(x, o.a_EB_I, o.aero_moment_Cm_B_Nm, vehicle_.mass.inertia_B_kg_m2, inertia_inv_B_);
+}
+
+Observation AtmosphericFlight::observe(double t, const State13& x) {
+  Observation o;
+  evaluate(t, x, o);
+  return o;
+}
+
+namespace {
+
+template <class Stepper>
+void run_fixed(Stepper& stepper, AtmosphericFlight& flight, State13& x, long record_index, long steps_per_record,
+               double step_s) {
+  for (long k = 0; k < steps_per_record; ++k) {
+    // Time from the integer step count, never accumulated (no drift).
+    const double t = (record_index * steps_per_record + k) * step_s;
+    stepper.step(flight, t, x, step_s);
+    normalize_attitude(x);
+  }
+}
+
+bool all_finite(const State13& x) { return x.allFinite(); }
+
+}  // namespace
+
+RunResult simulate(const Scenario& scenario, const Vehicle& vehicle, const RunSettings& settings) {
+  RunResult result;
+  result.history = make_nesc_atmospheric_history();
+  AtmosphericFlight flight(scenario, vehicle, settings);
+  State13 x = flight.initial_state();
+
+  const double dt_rec = scenario.record_interval_s;
+  const long records = std::lround(scenario.duration_s / dt_rec);
+  const bool adaptive = settings.integrator == IntegratorKind::DormandPrince54;
+  long steps_per_record = 1;
+  double step_s = settings.step_s;
+  if (!adaptive) {
+    steps_per_record = std::lround(dt_rec / settings.step_s);
+    if (steps_per_record < 1 || std::abs(steps_per_record * settings.step_s - dt_rec) > 1e-9 * dt_rec) {
+      std::ostringstream m;
+      m << "step " << settings.step_s << " s does not divide the record interval " << dt_rec << " s";
+      throw std::invalid_argument(m.str());
+    }
+    step_s = dt_rec / static_cast<double>(steps_per_record);
+  }
+
+  EulerStepper<State13> euler;
+  Rk2HeunStepper<State13> rk2;
+  Rk4Stepper<State13> rk4;
+  DormandPrince54Stepper<State13> dp54;
+  double h_adaptive = settings.step_s;
+  auto project = [](State13& s) { normalize_attitude(s); };
+
+  try {
+    record_nesc_atmospheric(result.history, flight.observe(0.0, x));
+    for (long i = 0; i < records; ++i) {
+      switch (settings.integrator) {
+        case IntegratorKind::Euler: run_fixed(euler, flight, x, i, steps_per_record, step_s); break;
+        case IntegratorKind::Rk2Heun: run_fixed(rk2, flight, x, i, steps_per_record, step_s); break;
+        case IntegratorKind::Rk4: run_fixed(rk4, flight, x, i, steps_per_record, step_s); break;
+        case IntegratorKind::DormandPrince54: {
+          double t = i * dt_rec;
+          advance_adaptive(dp54, flight, project, t, x, (i + 1) * dt_rec, settings.error_control, h_adaptive);
+          break;
+        }
+      }
+      if (!all_finite(x)) throw std::runtime_error("state became non-finite");
+      record_nesc_atmospheric(result.history, flight.observe((i + 1) * dt_rec, x));
+    }
+    result.status = "ok";
+  } catch (const std::exception& e) {
+    result.ok = false;
+    std::ostringstream m;
+    m << "failed at t = " << (result.history.rows() ? result.history.time_s.back() : 0.0) << " s (last record): "
+      << e.what();
+    result.status = m.str();
+  }
+  return result;
+}
+
+}  // namespace sixdof

@@ -1,0 +1,82 @@
+// One vehicle flying in one environment: the assembled derivative
+// (t, x) -> x' for the rigid-body state of eom/rigid_body.hpp, the initial
+// state built from a scenario's geodetic initial conditions, and a run loop
+// that records the NESC signals at the scenario's record interval.
+#pragma once
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/atmosphere/us1976.hpp"
+#include "core/eom/rigid_body.hpp"
+#include "core/integrators/steppers.hpp"
+#include "core/recording/time_history.hpp"
+#include "core/scenario/scenario.hpp"
+#include "core/vehicle/coefficient_aero.hpp"
+#include "core/vehicle/mass_properties.hpp"
+
+namespace sixdof {
+
+// The implementation choices a run makes that the scenario does not fix.
+struct RunSettings {
+  IntegratorKind integrator = IntegratorKind::Rk4;
+  double step_s = 0.005;  // fixed step; initial step for adaptive methods
+  ErrorControl error_control;
+  Atmosphere atmosphere = Atmosphere::equations();
+  GravityDirection gravity_direction = GravityDirection::FullVector;
+};
+
+struct Vehicle {
+  MassProperties mass;
+  CoefficientAero aero;
+};
+
+// Reads the scenario's DAVE-ML models from <data>/models/.
+Vehicle load_vehicle(const Scenario& scenario, const std::filesystem::path& data_dir);
+
+// Everything derived from the state at one instant (SI).
+struct Observation {
+  double t_s = 0.0;
+  Vector3 r_EB_I, v_EB_I, r_EB_E, v_EB_N;  // v_EB_N: velocity relative to the Earth, local NED
+  Geodetic position;
+  Matrix3 R_BN;
+  Vector3 w_IB_B;
+  Vector3 g_I;                              // gravitation (no centrifugal term)
+  AtmosphereState air_state{};
+  AirData air;
+  AeroLoads aero_Mrc;                       // as the aero model gives them, about the MRC
+  Vector3 aero_moment_Cm_B_Nm;              // transferred to the centre of mass
+  Vector3 a_EB_I;                           // total inertial acceleration of the CM
+};
+
+class AtmosphericFlight {
+ public:
+  AtmosphericFlight(const Scenario& scenario, const Vehicle& vehicle, const RunSettings& settings);
+
+  State13 initial_state() const;
+  // Non-const: evaluates the DAVE-ML program in this object's own workspace.
+  void operator()(double t, const State13& x, State13& dxdt);
+  Observation observe(double t, const State13& x);
+
+ private:
+  void evaluate(double t, const State13& x, Observation& o);
+
+  const Scenario& scenario_;
+  const Vehicle& vehicle_;
+  GravityField gravity_;
+  Atmosphere atmosphere_;
+  Matrix3 inertia_inv_B_;
+  std::vector<double> aero_ws_;
+};
+
+struct RunResult {
+  TimeHistory history;  // what was recorded up to the end or the failure
+  bool ok = true;
+  std::string status;   // "ok" or the failure message
+};
+
+// Integrates the scenario from 0 to duration_s and records every
+// record_interval_s. The fixed step must divide the record interval.
+RunResult simulate(const Scenario& scenario, const Vehicle& vehicle, const RunSettings& settings);
+
+}  // namespace sixdof

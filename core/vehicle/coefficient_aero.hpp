@@ -1,0 +1,58 @@
+// Aerodynamics given as S-119 total coefficients by a DAVE-ML model (the NESC
+// sphere and brick): drag CD along -V_air, lift CL normal to V_air in the body
+// x-z plane, side force CY along body y, moment coefficients Cl, Cm, Cn about
+// the moment reference centre. The model's inputs that this class feeds, when
+// the model declares them: trueAirspeed (VRW), bodyAngularRate_Roll/Pitch/Yaw
+// (PB/QB/RB, body rates relative to the air mass), angleOfAttack,
+// angleOfSideslip, mach. Units are converted at this boundary.
+#pragma once
+#include <filesystem>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/math/types.hpp"
+#include "core/vehicle/daveml/model.hpp"
+
+namespace sixdof {
+
+struct AirData {
+  double tas_m_s = 0.0;
+  double alpha_rad = 0.0;
+  double beta_rad = 0.0;
+  double mach = 0.0;
+  double qbar_Pa = 0.0;
+  Vector3 v_air_B_m_s = Vector3::Zero();  // body velocity relative to the air mass
+  Vector3 w_air_B_rad_s = Vector3::Zero();  // body rate relative to the air mass (= w.r.t. Earth)
+};
+
+struct AeroLoads {
+  Vector3 force_B_N = Vector3::Zero();
+  Vector3 moment_Mrc_B_Nm = Vector3::Zero();  // about the moment reference centre
+};
+
+class CoefficientAero {
+ public:
+  static CoefficientAero load(const std::filesystem::path& aero_dml,
+                              const std::vector<std::pair<std::string, double>>& overrides);
+  std::vector<double> make_workspace() const { return model_.make_workspace(); }
+  // ws: a workspace from make_workspace(), owned by the caller (one per simulation).
+  AeroLoads loads(const AirData& air, std::span<double> ws) const;
+
+ private:
+  struct Port {
+    int slot = -1;
+    double scale = 1.0;   // SI = model * scale + offset
+    double offset = 0.0;
+  };
+  Port port(const char* id, bool required) const;
+  void set_input(std::span<double> ws, const Port& p, double si_value) const;
+  double get_output(std::span<double> ws, const Port& p) const;
+
+  daveml::Model model_;
+  Port vrw_, pb_, qb_, rb_, alpha_, beta_, mach_;
+  Port cd_, cl_, cy_, croll_, cpitch_, cyaw_, sref_, bspan_, cbar_;
+};
+
+}  // namespace sixdof

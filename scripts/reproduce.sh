@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# The main job: reproduce every runnable NESC check case, compare with the
+# published SIMs and write out/ (CSV + HDF5 per case, out/summary.csv).
+# Extra arguments go to 'sixdof check', e.g. --data DIR or --integrator dp54.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/build.sh
+build/sixdof check --all -o out "$@"

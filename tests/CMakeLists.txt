@@ -1,0 +1,11 @@
+find_package(GTest REQUIRED)
+# Every tests/<area>/*.cpp goes into one test binary; ctest sees each TEST.
+file(GLOB SIXDOF_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
+add_executable(sixdof_tests ${SIXDOF_TEST_SOURCES})
+target_link_libraries(sixdof_tests PRIVATE sixdof_core sixdof_reference sixdof_outputs sixdof_batch sixdof_sweeps GTest::gtest GTest::gtest_main)
+target_compile_definitions(sixdof_tests PRIVATE
+  SIXDOF_TEST_DATA_DIR="${SIXDOF_DEFAULT_DATA_DIR}"
+  SIXDOF_TEST_CASES_DIR="${SIXDOF_CASES_DIR}"
+  SIXDOF_TEST_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
+include(GoogleTest)
+gtest_discover_tests(sixdof_tests DISCOVERY_TIMEOUT 60)

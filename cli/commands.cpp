@@ -57,8 +57,8 @@ void make_out_dir(const fs::path& out) {
 // recorded before failing, with its status, so nothing computed is lost.
 void write_outputs(const batch::CaseRun& run, const fs::path& out, const fs::path& data_dir) {
   const Scenario& s = *run.scenario;
-  outputs::write_nesc_csv(out / (s.id + ".csv"), run.result.history);
-  outputs::write_time_history_h5(out / (s.id + ".h5"), run.result.history,
+  write_nesc_csv(out / (s.id + ".csv"), run.result.history);
+  write_time_history_h5(out / (s.id + ".h5"), run.result.history,
                                  {{"case_id", s.id},
                                   {"title", s.title},
                                   {"sixdof_version", SIXDOF_VERSION},
@@ -70,11 +70,8 @@ void write_outputs(const batch::CaseRun& run, const fs::path& out, const fs::pat
 }
 
 std::vector<std::pair<std::string, TimeHistory>> load_sims(const fs::path& data_dir, const Scenario& s) {
-  std::vector<std::pair<std::string, TimeHistory>> sims;
-  if (!s.nesc_folder) return sims;
-  for (const reference::SimFile& f : reference::find_sim_files(data_dir, *s.nesc_folder))
-    sims.emplace_back(f.sim, reference::read_nesc_csv(f.file));
-  return sims;
+  if (!s.nesc_folder) return {};
+  return reference::load_reference_sims(data_dir, *s.nesc_folder);
 }
 
 struct Tally {

@@ -47,7 +47,10 @@ void AtmosphericFlight::evaluate(double t, const State13& x, Observation& o) {
   o.position = geodetic_from_ecef(earth, o.r_EB_E);
   const Matrix3 R_NE = dcm_ned_from_ecef(o.position.lat_rad, o.position.lon_rad);
   o.v_EB_N = R_NE * (R_EI * (o.v_EB_I - omega_IE.cross(o.r_EB_I)));
-  const Matrix3 R_BI = StateView::q_IB(x).toRotationMatrix().transpose();
+  // Inside a step the stage quaternions are not unit length; the rotation
+  // uses the normalised one so that R_BI stays orthonormal (otherwise forces
+  // turn by ~|q|-1, about 1e-6 at the default step).
+  const Matrix3 R_BI = StateView::q_IB(x).normalized().toRotationMatrix().transpose();
   o.R_BN = R_BI * R_EI.transpose() * R_NE.transpose();
 
   o.air_state = atmosphere_.at(o.position.h_m);

@@ -40,8 +40,8 @@ CoefficientAero CoefficientAero::load(const std::filesystem::path& file,
   return a;
 }
 
-void CoefficientAero::set_input(std::span<double> ws, const Port& p, double si_value) const {
-  if (p.slot >= 0) ws[static_cast<std::size_t>(p.slot)] = (si_value - p.offset) / p.scale;
+void CoefficientAero::set_input(std::span<double> ws, const Port& p, double value_si) const {
+  if (p.slot >= 0) ws[static_cast<std::size_t>(p.slot)] = (value_si - p.offset) / p.scale;
 }
 
 double CoefficientAero::get_output(std::span<double> ws, const Port& p) const {

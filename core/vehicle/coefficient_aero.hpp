@@ -47,7 +47,7 @@ class CoefficientAero {
     double offset = 0.0;
   };
   Port port(const char* id, bool required) const;
-  void set_input(std::span<double> ws, const Port& p, double si_value) const;
+  void set_input(std::span<double> ws, const Port& p, double value_si) const;
   double get_output(std::span<double> ws, const Port& p) const;
 
   daveml::Model model_;

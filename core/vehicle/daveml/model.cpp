@@ -1,0 +1,286 @@
+// Model accessors, the evaluator (a switch over the flat instruction list) and
+// the checkData runner. Nothing here allocates or looks up names per
+// evaluation; all of that was resolved by the loader.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "core/vehicle/daveml/program.hpp"
+
+namespace sixdof::daveml {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+const std::shared_ptr<const Model::Impl>& empty_impl() {
+  static const std::shared_ptr<const Model::Impl> e = std::make_shared<const Model::Impl>();
+  return e;
+}
+
+inline double truth(bool b) { return b ? 1.0 : 0.0; }
+
+// n-th root that keeps the real root of a negative radicand for odd integer n.
+double root(double x, double n) {
+  if (n == 2.0) return std::sqrt(x);
+  if (x < 0.0 && std::floor(n) == n && std::fmod(n, 2.0) != 0.0) return -std::pow(-x, 1.0 / n);
+  return std::pow(x, 1.0 / n);
+}
+
+// Multilinear lookup with per-dimension interpolation modes (DAVEML.md §2.9).
+double lookup(const Model::Impl& m, const Table& t, const double* ws) {
+  std::array<double, kMaxTableDims> weight;
+  std::array<std::int32_t, kMaxTableDims> step;
+  std::int32_t base = t.data_offset;
+  for (int d = 0; d < t.n_dims; ++d) {
+    const TableDim& dim = m.dims[static_cast<std::size_t>(t.dim_begin + d)];
+    double x = ws[dim.input_slot];
+    if (std::isnan(x)) return kNaN;
+    x = std::max(x, dim.min_attr);
+    x = std::min(x, dim.max_attr);
+    x = std::max(x, dim.hold_lo);
+    x = std::min(x, dim.hold_hi);
+    const double* bp = m.breakpoints.data() + dim.bp_offset;
+    if (dim.n == 1) {  // degenerate axis: a single value, nothing to interpolate
+      weight[static_cast<std::size_t>(d)] = 0.0;
+      step[static_cast<std::size_t>(d)] = 0;
+      continue;
+    }
+    // Interval i with bp[i] <= x < bp[i+1]; x == last breakpoint takes the last
+    // interval with weight 1 (P12); outside the range the end interval is used
+    // (linear extrapolation where the holds above allowed it).
+    std::int32_t i = static_cast<std::int32_t>(std::upper_bound(bp, bp + dim.n, x) - bp) - 1;
+    i = std::clamp<std::int32_t>(i, 0, dim.n - 2);
+    const double lo = bp[i], hi = bp[i + 1];
+    double w = 0.0;
+    switch (dim.interp) {
+      case Interp::Linear: w = (x - lo) / (hi - lo); break;
+      case Interp::Discrete: w = (x - lo) >= 0.5 * (hi - lo) ? 1.0 : 0.0; break;  // midpoint goes up (P19)
+      case Interp::Floor: w = x >= hi ? 1.0 : 0.0; break;
+      case Interp::Ceiling: w = x > lo ? 1.0 : 0.0; break;
+    }
+    weight[static_cast<std::size_t>(d)] = w;
+    step[static_cast<std::size_t>(d)] = dim.stride;
+    base += i * dim.stride;
+  }
+  const double* data = m.table_data.data();
+  double acc = 0.0;
+  const unsigned corners = 1u << t.n_dims;
+  for (unsigned c = 0; c < corners; ++c) {
+    double w = 1.0;
+    std::int32_t off = base;
+    for (int d = 0; d < t.n_dims; ++d) {
+      const std::size_t du = static_cast<std::size_t>(d);
+      if (c & (1u << d)) {
+        w *= weight[du];
+        off += step[du];
+      } else {
+        w *= 1.0 - weight[du];
+      }
+    }
+    if (w != 0.0) acc += w * data[off];  // skipping w == 0 keeps exact breakpoint values exact
+  }
+  return acc;
+}
+
+}  // namespace
+
+void execute(const Model::Impl& m, double* ws) {
+  const Instr* code = m.code.data();
+  const std::size_t n = m.code.size();
+  std::size_t pc = 0;
+  while (pc < n) {
+    const Instr& in = code[pc++];
+    // Control flow and table lookups do not take two slot operands.
+    if (in.op >= Op::JumpIfFalse) {
+      if (in.op == Op::Table)
+        ws[in.dst] = lookup(m, m.tables[static_cast<std::size_t>(in.a)], ws);
+      else if (in.op == Op::Jump || ws[in.a] == 0.0)
+        pc = static_cast<std::size_t>(in.dst);
+      continue;
+    }
+    // Every other instruction has valid slots in a and b (unary ops: b == a).
+    const double a = ws[in.a];
+    const double b = ws[in.b];
+    double r;
+    switch (in.op) {
+      case Op::Copy: r = a; break;
+      case Op::Neg: r = -a; break;
+      case Op::Add: r = a + b; break;
+      case Op::Sub: r = a - b; break;
+      case Op::Mul: r = a * b; break;
+      case Op::Div: r = a / b; break;
+      case Op::Pow: r = std::pow(a, b); break;
+      case Op::Root: r = root(a, b); break;
+      case Op::Abs: r = std::fabs(a); break;
+      case Op::Sqrt: r = std::sqrt(a); break;
+      case Op::Exp: r = std::exp(a); break;
+      case Op::Ln: r = std::log(a); break;
+      case Op::Log10: r = std::log10(a); break;
+      case Op::LogBase: r = std::log(a) / std::log(b); break;
+      case Op::Floor: r = std::floor(a); break;
+      case Op::Ceil: r = std::ceil(a); break;
+      // MathML integer quotient/remainder, truncating toward zero (P10: the
+      // NASA tool treats quotient as plain division; MathML does not).
+      case Op::Rem: r = std::fmod(a, b); break;
+      case Op::Quotient: r = std::trunc(a / b); break;
+      // Written so that a NaN first operand propagates (limits must not hide NaN).
+      case Op::Min: r = b < a ? b : a; break;
+      case Op::Max: r = a < b ? b : a; break;
+      case Op::Sin: r = std::sin(a); break;
+      case Op::Cos: r = std::cos(a); break;
+      case Op::Tan: r = std::tan(a); break;
+      case Op::Sec: r = 1.0 / std::cos(a); break;
+      case Op::Csc: r = 1.0 / std::sin(a); break;
+      case Op::Cot: r = 1.0 / std::tan(a); break;
+      case Op::Sinh: r = std::sinh(a); break;
+      case Op::Cosh: r = std::cosh(a); break;
+      case Op::Tanh: r = std::tanh(a); break;
+      case Op::Sech: r = 1.0 / std::cosh(a); break;
+      case Op::Csch: r = 1.0 / std::sinh(a); break;
+      case Op::Coth: r = 1.0 / std::tanh(a); break;
+      case Op::Asin: r = std::asin(a); break;
+      case Op::Acos: r = std::acos(a); break;
+      case Op::Atan: r = std::atan(a); break;
+      case Op::Asec: r = std::acos(1.0 / a); break;
+      case Op::Acsc: r = std::asin(1.0 / a); break;
+      case Op::Acot: r = a == 0.0 ? std::numbers::pi / 2.0 : std::atan(1.0 / a); break;
+      case Op::Asinh: r = std::asinh(a); break;
+      case Op::Acosh: r = std::acosh(a); break;
+      case Op::Atanh: r = std::atanh(a); break;
+      case Op::Atan2: r = std::atan2(a, b); break;
+      case Op::Eq: r = truth(a == b); break;
+      case Op::Neq: r = truth(a != b); break;
+      case Op::Lt: r = truth(a < b); break;
+      case Op::Leq: r = truth(a <= b); break;
+      case Op::Gt: r = truth(a > b); break;
+      case Op::Geq: r = truth(a >= b); break;
+      case Op::And: r = truth(a != 0.0 && b != 0.0); break;
+      case Op::Or: r = truth(a != 0.0 || b != 0.0); break;
+      case Op::Xor: r = truth((a != 0.0) != (b != 0.0)); break;
+      case Op::Not: r = truth(a == 0.0); break;
+      default: r = kNaN; break;  // control ops handled above
+    }
+    ws[in.dst] = r;
+  }
+}
+
+Model::Model() : impl_(empty_impl()) {}
+Model::Model(std::shared_ptr<const Impl> impl) : impl_(std::move(impl)) {}
+
+Model Model::load(const std::filesystem::path& file, const LoadOptions& options) {
+  return Model(load_impl(file, options));
+}
+
+const std::string& Model::name() const { return impl_->name; }
+const std::filesystem::path& Model::file() const { return impl_->file; }
+int Model::variable_count() const { return static_cast<int>(impl_->vars.size()); }
+std::size_t Model::workspace_size() const { return impl_->init_ws.size(); }
+
+int Model::find(std::string_view key) const {
+  const auto& v = impl_->vars;
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (v[i].varID == key) return static_cast<int>(i);
+  // Names are not guaranteed unique (P4): the first in file order wins, and
+  // slots are not in file order.
+  int best = -1;
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (v[i].name == key && (best < 0 || v[i].file_index < v[static_cast<std::size_t>(best)].file_index))
+      best = static_cast<int>(i);
+  return best;
+}
+
+int Model::require(std::string_view key) const {
+  const int s = find(key);
+  if (s < 0)
+    throw ModelError(impl_->file.string() + ": no variable with varID or name '" + std::string(key) + "'");
+  return s;
+}
+
+const Model::Impl& Model::checked(int slot) const {
+  if (slot < 0 || slot >= variable_count())
+    throw std::out_of_range(impl_->file.string() + ": variable slot " + std::to_string(slot) + " out of range");
+  return *impl_;
+}
+
+const std::string& Model::varID(int slot) const { return checked(slot).vars[static_cast<std::size_t>(slot)].varID; }
+const std::string& Model::var_name(int slot) const { return checked(slot).vars[static_cast<std::size_t>(slot)].name; }
+const std::string& Model::units(int slot) const { return checked(slot).vars[static_cast<std::size_t>(slot)].units; }
+bool Model::is_input(int slot) const { return checked(slot).vars[static_cast<std::size_t>(slot)].input; }
+bool Model::is_output(int slot) const { return checked(slot).vars[static_cast<std::size_t>(slot)].output; }
+bool Model::is_std_aiaa(int slot) const { return checked(slot).vars[static_cast<std::size_t>(slot)].std_aiaa; }
+std::span<const int> Model::inputs() const { return impl_->input_slots; }
+std::span<const int> Model::outputs() const { return impl_->output_slots; }
+
+std::vector<double> Model::make_workspace() const { return impl_->init_ws; }
+
+void Model::evaluate(std::span<double> ws) const {
+  const Impl& m = *impl_;
+  if (ws.size() < m.init_ws.size())
+    throw std::invalid_argument(m.file.string() + ": workspace has " + std::to_string(ws.size()) +
+                                " slots, model needs " + std::to_string(m.init_ws.size()));
+  std::copy(m.init_ws.begin() + m.const_begin, m.init_ws.begin() + m.lit_end, ws.begin() + m.const_begin);
+  execute(m, ws.data());
+}
+
+std::size_t Model::static_shot_count() const { return impl_->shots.size(); }
+
+std::vector<Model::ShotResult> Model::run_check_data() const {
+  const Impl& m = *impl_;
+  const std::string file = m.file.string();
+  auto where = [&](const StaticShot& shot, const CheckSignal& s) {
+    return file + ":" + std::to_string(s.line) + ": <staticShot name=\"" + shot.name + "\"> signal '" +
+           (s.name.empty() ? s.varID : s.name) + "'";
+  };
+  // Resolve a check signal: by varID if given, else by name, preferring
+  // variables of the wanted role (P4: names need not be unique).
+  auto resolve = [&](const StaticShot& shot, const CheckSignal& s, bool want_input, bool want_output) {
+    int slot = -1;
+    if (!s.varID.empty()) {
+      for (std::size_t i = 0; i < m.vars.size() && slot < 0; ++i)
+        if (m.vars[i].varID == s.varID) slot = static_cast<int>(i);
+    } else {
+      for (std::size_t i = 0; i < m.vars.size() && slot < 0; ++i) {
+        const VarInfo& v = m.vars[i];
+        if (v.name == s.name && (!want_input || v.input) && (!want_output || v.output)) slot = static_cast<int>(i);
+      }
+      if (slot < 0 && want_output)  // tolerate a check output that is not flagged as output
+        for (std::size_t i = 0; i < m.vars.size() && slot < 0; ++i)
+          if (m.vars[i].name == s.name) slot = static_cast<int>(i);
+    }
+    if (slot < 0)
+      throw ModelError(where(shot, s) + ": no matching " +
+                       std::string(want_input ? "input " : want_output ? "output " : "") + "variable");
+    if (want_input && !m.vars[static_cast<std::size_t>(slot)].input)
+      throw ModelError(where(shot, s) + ": check input is not an input of the model");
+    const std::string& u = m.vars[static_cast<std::size_t>(slot)].units;
+    if (!s.name.empty() && s.units != u)
+      throw ModelError(where(shot, s) + ": signalUnits '" + s.units + "' differ from the variable's units '" + u +
+                       "' (DAVE-ML does not convert units)");
+    return static_cast<std::size_t>(slot);
+  };
+
+  std::vector<ShotResult> results;
+  for (const StaticShot& shot : m.shots) {
+    std::vector<double> ws = make_workspace();  // inputs back at their defaults
+    for (const CheckSignal& s : shot.inputs) ws[resolve(shot, s, true, false)] = s.value;
+    evaluate(ws);
+    auto record = [&](const CheckSignal& s, std::size_t slot, double tol, bool internal) {
+      const double actual = ws[slot];
+      const bool both_nan = std::isnan(actual) && std::isnan(s.value);
+      const bool pass = both_nan || std::fabs(actual - s.value) <= tol;
+      results.push_back({shot.name, s.name.empty() ? s.varID : s.name, s.value, actual, tol, pass, internal});
+    };
+    for (const CheckSignal& s : shot.outputs) {
+      const double tol = s.has_tol ? std::fabs(s.tol) : 1e-6 * std::max(1.0, std::fabs(s.value));
+      record(s, resolve(shot, s, false, true), tol, false);
+    }
+    for (const CheckSignal& s : shot.internals)
+      record(s, resolve(shot, s, false, false), 1e-6 * std::max(1.0, std::fabs(s.value)), true);
+  }
+  return results;
+}
+
+}  // namespace sixdof::daveml

@@ -1,0 +1,12 @@
+# NESC reference data: CSV reader, data-directory lookup, family comparison.
+add_library(sixdof_reference STATIC
+  data_dir.cpp
+  nesc_csv.cpp
+  comparison.cpp
+  catalog.cpp
+)
+target_include_directories(sixdof_reference PUBLIC ${CMAKE_SOURCE_DIR})
+target_compile_features(sixdof_reference PUBLIC cxx_std_20)
+
+# The scenario catalog reader (toml++ stays private to catalog.cpp).
+target_link_libraries(sixdof_reference PUBLIC sixdof_core PRIVATE PkgConfig::TOMLPP)

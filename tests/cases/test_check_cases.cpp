@@ -1,0 +1,59 @@
+// The check cases against the published NESC data: every runnable case with
+// reference time histories must be inside the family on every compared
+// signal (rule in docs/comparison.md, not tuned here). Cases whose data is
+// withheld must still run to the end and record every sample.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "reference/catalog.hpp"
+#include "reference/comparison.hpp"
+#include "reference/nesc_csv.hpp"
+#include "core/scenario/simulation.hpp"
+
+using namespace sixdof;
+
+namespace {
+
+const reference::Catalog& catalog() {
+  static const reference::Catalog c = reference::Catalog::load(SIXDOF_TEST_CASES_DIR);
+  return c;
+}
+
+std::vector<std::string> runnable_ids() {
+  std::vector<std::string> ids;
+  for (const Scenario* s : catalog().runnable()) ids.push_back(s->id);
+  return ids;
+}
+
+class CheckCase : public ::testing::TestWithParam<std::string> {};
+
+}  // namespace
+
+TEST_P(CheckCase, RunsAndIsInsideTheFamily) {
+  const Scenario& s = catalog().find(GetParam());
+  const Vehicle vehicle = load_vehicle(s, SIXDOF_TEST_DATA_DIR);
+  const RunResult run = simulate(s, vehicle, RunSettings{});
+  ASSERT_TRUE(run.ok) << run.status;
+  ASSERT_EQ(run.history.rows(), static_cast<std::size_t>(std::lround(s.duration_s / s.record_interval_s)) + 1);
+
+  ASSERT_TRUE(s.nesc_folder.has_value());
+  const auto sims = reference::load_reference_sims(SIXDOF_TEST_DATA_DIR, *s.nesc_folder);
+  const reference::CaseComparison cmp = reference::compare_case(s.id, run.history, sims);
+  if (!cmp.has_reference) GTEST_SKIP() << s.id << ": reference data withheld; the run itself is checked above";
+  EXPECT_GT(cmp.count(reference::SignalComparison::Verdict::Inside), 0u);
+  for (const auto& sig : cmp.signals) {
+    EXPECT_NE(sig.verdict, reference::SignalComparison::Verdict::Outside)
+        << s.id << " " << sig.signal << ": nearest SIM " << sig.nearest_sim << " deviates " << sig.nearest_dev
+        << " " << sig.unit << " > tolerance " << sig.tolerance << " (family spread " << sig.family_spread << ")";
+    EXPECT_NE(sig.verdict, reference::SignalComparison::Verdict::NotRecorded) << s.id << " " << sig.signal;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Nesc, CheckCase, ::testing::ValuesIn(runnable_ids()),
+                         [](const ::testing::TestParamInfo<std::string>& i) {
+                           std::string n = i.param;
+                           for (char& c : n)
+                             if (c == '-') c = '_';
+                           return n;
+                         });

@@ -2,6 +2,8 @@
 
 #include <tbb/parallel_for.h>
 
+#include "core/scenario/run.hpp"
+
 namespace sixdof::batch {
 
 std::vector<CaseRun> run_cases(const std::vector<const Scenario*>& scenarios, const RunSettings& settings,
@@ -13,8 +15,7 @@ std::vector<CaseRun> run_cases(const std::vector<const Scenario*>& scenarios, co
     run.settings = settings;
     // No exception may cross the task boundary: a failure becomes the case's status.
     try {
-      const Vehicle vehicle = load_vehicle(*run.scenario, data_dir);
-      run.result = simulate(*run.scenario, vehicle, settings);
+      run.result = run_scenario(*run.scenario, settings, data_dir);
     } catch (const std::exception& e) {
       run.result.ok = false;
       run.result.status = e.what();

@@ -8,6 +8,7 @@ add_library(sixdof_core STATIC
   vehicle/coefficient_aero.cpp
   vehicle/mass_properties.cpp
   scenario/simulation.cpp
+  scenario/run.cpp
   recording/signals.cpp
   integrators/steppers.cpp
 )

@@ -4,9 +4,9 @@
 #include <fstream>
 #include <set>
 #include <sstream>
-#include <toml++/toml.h>
 
 #include "core/math/units.hpp"
+#include "reference/scenario_reader.hpp"
 
 namespace sixdof::reference {
 namespace {
@@ -14,79 +14,29 @@ namespace {
 using units::kDegToRad;
 using units::kFtToM;
 
-// Reads one scenario file with uniform, located error messages.
-class Reader {
- public:
-  Reader(const std::filesystem::path& file, const toml::table& root) : file_(file), root_(root) {}
-
-  [[noreturn]] void fail(const toml::node* where, const std::string& what) const {
-    std::ostringstream m;
-    m << file_.string();
-    if (where && where->source().begin.line) m << ":" << where->source().begin.line;
-    m << ": " << what;
-    throw ScenarioError(m.str());
-  }
-
-  const toml::table& table(const toml::table& parent, const char* key, const std::string& path) const {
-    const toml::node* n = parent.get(key);
-    if (!n) fail(&parent, "missing table [" + path + "]");
-    if (!n->is_table()) fail(n, "'" + path + "' must be a table");
-    return *n->as_table();
-  }
-
-  std::string string(const toml::table& t, const char* key, const std::string& path) const {
-    const toml::node* n = t.get(key);
-    if (!n) fail(&t, "missing key '" + path + "' (a string)");
-    if (!n->is_string()) fail(n, "'" + path + "' must be a string");
-    return n->as_string()->get();
-  }
-
-  double number(const toml::table& t, const char* key, const std::string& path) const {
-    const toml::node* n = t.get(key);
-    if (!n) fail(&t, "missing key '" + path + "' (a number)");
-    if (n->is_floating_point()) return n->as_floating_point()->get();
-    if (n->is_integer()) return static_cast<double>(n->as_integer()->get());
-    fail(n, "'" + path + "' must be a number");
-  }
-
-  bool boolean(const toml::table& t, const char* key, const std::string& path) const {
-    const toml::node* n = t.get(key);
-    if (!n) fail(&t, "missing key '" + path + "' (true or false)");
-    if (!n->is_boolean()) fail(n, "'" + path + "' must be true or false");
-    return n->as_boolean()->get();
-  }
-
-  Vector3 vector3(const toml::table& t, const char* key, const std::string& path) const {
-    const toml::node* n = t.get(key);
-    if (!n) fail(&t, "missing key '" + path + "' (an array of 3 numbers)");
-    const toml::array* a = n->as_array();
-    if (!a || a->size() != 3) fail(n, "'" + path + "' must be an array of 3 numbers");
-    Vector3 v;
-    for (std::size_t i = 0; i < 3; ++i) {
-      const toml::node& e = *a->get(i);
-      if (e.is_floating_point()) v[static_cast<int>(i)] = e.as_floating_point()->get();
-      else if (e.is_integer()) v[static_cast<int>(i)] = static_cast<double>(e.as_integer()->get());
-      else fail(&e, "'" + path + "' element " + std::to_string(i) + " must be a number");
-    }
-    return v;
-  }
-
-  // Every key of t must be in `allowed`: a misspelt key is an error, never ignored.
-  void only_keys(const toml::table& t, std::initializer_list<const char*> allowed, const std::string& path) const {
-    for (const auto& [k, v] : t) {
-      const bool ok = std::any_of(allowed.begin(), allowed.end(), [&](const char* a) { return k.str() == a; });
-      if (!ok) fail(&v, "unknown key '" + std::string(k.str()) + "' in " + (path.empty() ? "the top level" : "[" + path + "]"));
-    }
-  }
-
-  const std::filesystem::path& file_;
-  const toml::table& root_;
-};
-
-void read_atmospheric_definition(const Reader& r, const toml::table& root, Scenario& s) {
+// The sphere and brick cases: a coefficient aero model and an inertia model.
+void read_coefficient_aero_case(const ScenarioReader& r, const toml::table& root, Scenario& s) {
   r.only_keys(root, {"id", "title", "verifies", "category", "runnable", "not_runnable_reason", "nesc_folder",
                      "duration_s", "record_interval_s", "sources", "environment", "vehicle", "initial"},
               "");
+  read_environment(r, root, s);
+  const toml::table& veh = r.table(root, "vehicle", "vehicle");
+  r.only_keys(veh, {"aero", "inertia", "aero_overrides"}, "vehicle");
+  s.aero_model = r.string(veh, "aero", "vehicle.aero");
+  s.inertia_model = r.string(veh, "inertia", "vehicle.inertia");
+  if (const toml::node* ov = veh.get("aero_overrides")) {
+    if (!ov->is_table()) r.fail(ov, "vehicle.aero_overrides must be a table of varID = number");
+    for (const auto& [k, v] : *ov->as_table()) {
+      const std::string key(k.str());
+      s.aero_overrides.emplace_back(key, r.number(*ov->as_table(), key.c_str(), "vehicle.aero_overrides." + key));
+    }
+  }
+  read_initial(r, root, s);
+}
+
+}  // namespace
+
+void read_environment(const ScenarioReader& r, const toml::table& root, Scenario& s) {
   const toml::table& env = r.table(root, "environment", "environment");
   r.only_keys(env, {"earth", "gravitation", "atmosphere", "wind", "wind_ned_ft_s", "wind_east_at_msl_ft_s",
                     "wind_east_per_altitude_ft_s_per_ft"},
@@ -120,19 +70,9 @@ void read_atmospheric_definition(const Reader& r, const toml::table& root, Scena
   } else {
     r.fail(env.get("wind"), "environment.wind '" + wind + "': expected none, steady or linear-shear");
   }
+}
 
-  const toml::table& veh = r.table(root, "vehicle", "vehicle");
-  r.only_keys(veh, {"aero", "inertia", "aero_overrides"}, "vehicle");
-  s.aero_model = r.string(veh, "aero", "vehicle.aero");
-  s.inertia_model = r.string(veh, "inertia", "vehicle.inertia");
-  if (const toml::node* ov = veh.get("aero_overrides")) {
-    if (!ov->is_table()) r.fail(ov, "vehicle.aero_overrides must be a table of varID = number");
-    for (const auto& [k, v] : *ov->as_table()) {
-      const std::string key(k.str());
-      s.aero_overrides.emplace_back(key, r.number(*ov->as_table(), key.c_str(), "vehicle.aero_overrides." + key));
-    }
-  }
-
+void read_initial(const ScenarioReader& r, const toml::table& root, Scenario& s) {
   const toml::table& ini = r.table(root, "initial", "initial");
   r.only_keys(ini, {"latitude_deg", "longitude_deg", "altitude_msl_ft", "velocity_ned_ft_s", "euler_deg",
                     "body_rate_deg_s", "body_rate_wrt"},
@@ -152,8 +92,6 @@ void read_atmospheric_definition(const Reader& r, const toml::table& root, Scena
   else r.fail(ini.get("body_rate_wrt"), "initial.body_rate_wrt '" + wrt + "': expected inertial or earth");
 }
 
-}  // namespace
-
 Scenario load_scenario(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw ScenarioError(file.string() + ": cannot open scenario file");
@@ -170,7 +108,7 @@ Scenario load_scenario(const std::filesystem::path& file) {
     m << file.string() << ":" << e.source().begin.line << ": not valid TOML: " << e.description();
     throw ScenarioError(m.str());
   }
-  Reader r(file, root);
+  ScenarioReader r(file, root);
   s.id = r.string(root, "id", "id");
   if (s.id != file.stem().string()) r.fail(root.get("id"), "id '" + s.id + "' does not match the file name");
   s.title = r.string(root, "title", "title");
@@ -185,10 +123,15 @@ Scenario load_scenario(const std::filesystem::path& file) {
   s.record_interval_s = r.number(root, "record_interval_s", "record_interval_s");
   if (!(s.duration_s > 0.0)) r.fail(root.get("duration_s"), "duration_s must be positive");
   if (!(s.record_interval_s > 0.0)) r.fail(root.get("record_interval_s"), "record_interval_s must be positive");
-  // Definitions of cases not yet runnable are read by their own issue's code.
+  // The full definition is read only for runnable cases; the others are
+  // catalog entries until the code that runs them exists.
   if (s.runnable) {
-    if (s.category != "atmospheric") r.fail(root.get("runnable"), "only atmospheric cases are runnable so far");
-    read_atmospheric_definition(r, root, s);
+    // One reader per kind of case, each strict about its own sections.
+    if (s.category == "atmospheric" && !root.get("trim") && !root.get("propulsion")) {
+      read_coefficient_aero_case(r, root, s);
+    } else {
+      r.fail(root.get("runnable"), "runnable = true, but sixdof has no runner for this kind of case yet");
+    }
   }
   return s;
 }

@@ -9,7 +9,7 @@
 #include "reference/catalog.hpp"
 #include "reference/comparison.hpp"
 #include "reference/nesc_csv.hpp"
-#include "core/scenario/simulation.hpp"
+#include "core/scenario/run.hpp"
 
 using namespace sixdof;
 
@@ -32,8 +32,7 @@ class CheckCase : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(CheckCase, RunsAndIsInsideTheFamily) {
   const Scenario& s = catalog().find(GetParam());
-  const Vehicle vehicle = load_vehicle(s, SIXDOF_TEST_DATA_DIR);
-  const RunResult run = simulate(s, vehicle, RunSettings{});
+  const RunResult run = run_scenario(s, RunSettings{}, SIXDOF_TEST_DATA_DIR);
   ASSERT_TRUE(run.ok) << run.status;
   ASSERT_EQ(run.history.rows(), static_cast<std::size_t>(std::lround(s.duration_s / s.record_interval_s)) + 1);
 

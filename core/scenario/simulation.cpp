@@ -1,7 +1,6 @@
 #include "core/scenario/simulation.hpp"
 
 #include <cmath>
-#include <sstream>
 
 #include "core/recording/signals.hpp"
 
@@ -84,76 +83,14 @@ Observation AtmosphericFlight::observe(double t, const State13& x) {
   return o;
 }
 
-namespace {
-
-template <class Stepper>
-void run_fixed(Stepper& stepper, AtmosphericFlight& flight, State13& x, long record_index, long steps_per_record,
-               double step_s) {
-  for (long k = 0; k < steps_per_record; ++k) {
-    // Time from the integer step count, never accumulated (no drift).
-    const double t = (record_index * steps_per_record + k) * step_s;
-    stepper.step(flight, t, x, step_s);
-    normalize_attitude(x);
-  }
+void AtmosphericFlight::record(TimeHistory& h, double t, const State13& x) {
+  record_nesc_atmospheric(h, observe(t, x));
 }
 
-bool all_finite(const State13& x) { return x.allFinite(); }
-
-}  // namespace
-
 RunResult simulate(const Scenario& scenario, const Vehicle& vehicle, const RunSettings& settings) {
-  RunResult result;
-  result.history = make_nesc_atmospheric_history();
   AtmosphericFlight flight(scenario, vehicle, settings);
-  State13 x = flight.initial_state();
-
-  const double dt_rec = scenario.record_interval_s;
-  const long records = std::lround(scenario.duration_s / dt_rec);
-  const bool adaptive = settings.integrator == IntegratorKind::DormandPrince54;
-  long steps_per_record = 1;
-  double step_s = settings.step_s;
-  if (!adaptive) {
-    steps_per_record = std::lround(dt_rec / settings.step_s);
-    if (steps_per_record < 1 || std::abs(steps_per_record * settings.step_s - dt_rec) > 1e-9 * dt_rec) {
-      std::ostringstream m;
-      m << "step " << settings.step_s << " s does not divide the record interval " << dt_rec << " s";
-      throw std::invalid_argument(m.str());
-    }
-    step_s = dt_rec / static_cast<double>(steps_per_record);
-  }
-
-  EulerStepper<State13> euler;
-  Rk2HeunStepper<State13> rk2;
-  Rk4Stepper<State13> rk4;
-  DormandPrince54Stepper<State13> dp54;
-  double h_adaptive = settings.step_s;
-  auto project = [](State13& s) { normalize_attitude(s); };
-
-  try {
-    record_nesc_atmospheric(result.history, flight.observe(0.0, x));
-    for (long i = 0; i < records; ++i) {
-      switch (settings.integrator) {
-        case IntegratorKind::Euler: run_fixed(euler, flight, x, i, steps_per_record, step_s); break;
-        case IntegratorKind::Rk2Heun: run_fixed(rk2, flight, x, i, steps_per_record, step_s); break;
-        case IntegratorKind::Rk4: run_fixed(rk4, flight, x, i, steps_per_record, step_s); break;
-        case IntegratorKind::DormandPrince54: {
-          double t = i * dt_rec;
-          advance_adaptive(dp54, flight, project, t, x, (i + 1) * dt_rec, settings.error_control, h_adaptive);
-          break;
-        }
-      }
-      if (!all_finite(x)) throw std::runtime_error("state became non-finite");
-      record_nesc_atmospheric(result.history, flight.observe((i + 1) * dt_rec, x));
-    }
-    result.status = "ok";
-  } catch (const std::exception& e) {
-    result.ok = false;
-    std::ostringstream m;
-    m << "failed at t = " << (result.history.rows() ? result.history.time_s.back() : 0.0) << " s (last record): "
-      << e.what();
-    result.status = m.str();
-  }
-  return result;
+  return run_flight(flight, scenario.duration_s, scenario.record_interval_s, settings,
+                    make_nesc_atmospheric_history());
 }
 
 }  // namespace sixdof

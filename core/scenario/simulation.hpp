@@ -4,6 +4,7 @@
 // that records the NESC signals at the scenario's record interval.
 #pragma once
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include "core/eom/rigid_body.hpp"
 #include "core/integrators/steppers.hpp"
 #include "core/recording/time_history.hpp"
+#include "core/scenario/run_loop.hpp"
 #include "core/scenario/scenario.hpp"
 #include "core/vehicle/coefficient_aero.hpp"
 #include "core/vehicle/mass_properties.hpp"
@@ -18,10 +20,7 @@
 namespace sixdof {
 
 // The implementation choices a run makes that the scenario does not fix.
-struct RunSettings {
-  IntegratorKind integrator = IntegratorKind::Rk4;
-  double step_s = 0.005;  // fixed step; initial step for adaptive methods
-  ErrorControl error_control;
+struct RunSettings : LoopSettings {
   Atmosphere atmosphere = Atmosphere::equations();
   GravityDirection gravity_direction = GravityDirection::FullVector;
 };
@@ -49,13 +48,20 @@ struct Observation {
   Vector3 a_EB_I;                           // total inertial acceleration of the CM
 };
 
+// The sphere and brick cases (1-10): rigid body, coefficient aerodynamics.
+// A Flight for run_flight (run_loop.hpp).
 class AtmosphericFlight {
  public:
+  using State = State13;
   AtmosphericFlight(const Scenario& scenario, const Vehicle& vehicle, const RunSettings& settings);
 
   State13 initial_state() const;
   // Non-const: evaluates the DAVE-ML program in this object's own workspace.
   void operator()(double t, const State13& x, State13& dxdt);
+  void project(State13& x) const { normalize_attitude(x); }
+  double next_event_after(double) const { return std::numeric_limits<double>::infinity(); }
+  void apply_event(double, State13&) const {}
+  void record(TimeHistory& h, double t, const State13& x);
   Observation observe(double t, const State13& x);
 
  private:
@@ -69,14 +75,8 @@ class AtmosphericFlight {
   std::vector<double> aero_ws_;
 };
 
-struct RunResult {
-  TimeHistory history;  // what was recorded up to the end or the failure
-  bool ok = true;
-  std::string status;   // "ok" or the failure message
-};
-
 // Integrates the scenario from 0 to duration_s and records every
-// record_interval_s. The fixed step must divide the record interval.
+// record_interval_s (run_flight). The fixed step must divide the record interval.
 RunResult simulate(const Scenario& scenario, const Vehicle& vehicle, const RunSettings& settings);
 
 }  // namespace sixdof

@@ -1,0 +1,125 @@
+// The run loop every flight model shares: integrate from t = 0 to the
+// scenario's duration with the selected stepper, land exactly on every record
+// time and on every discontinuity the flight announces (pulse edges, staging,
+// command steps), and record at the record interval.
+//
+// A Flight provides
+//   using State = Eigen::Matrix<double, N, 1>;
+//   State initial_state();
+//   void operator()(double t, const State& x, State& dxdt);   // the derivative
+//   void project(State& x);                                     // after each step (e.g. unit quaternion)
+//   double next_event_after(double t);   // first discontinuity time > t, or +infinity
+//   void apply_event(double t, State& x);   // discrete change at an event time (may do nothing)
+//   void record(TimeHistory& h, double t, const State& x);
+#pragma once
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/integrators/steppers.hpp"
+#include "core/recording/time_history.hpp"
+
+namespace sixdof {
+
+struct RunResult {
+  TimeHistory history;  // what was recorded up to the end or the failure
+  bool ok = true;
+  std::string status;   // "ok" or the failure message
+};
+
+// Settings the loop needs; a subset of RunSettings (simulation.hpp).
+struct LoopSettings {
+  IntegratorKind integrator = IntegratorKind::Rk4;
+  double step_s = 0.005;
+  ErrorControl error_control;
+};
+
+namespace detail {
+
+template <class Flight, class Stepper>
+void fixed_advance(Stepper& st, Flight& f, double& t, typename Flight::State& x, double t_end, double h) {
+  // Whole steps of h, then one shorter step to land on t_end exactly.
+  const long n = static_cast<long>(std::floor((t_end - t) / h * (1.0 + 1e-12)));
+  const double t0 = t;
+  for (long k = 0; k < n; ++k) {
+    st.step(f, t0 + k * h, x, h);
+    f.project(x);
+  }
+  t = t0 + n * h;
+  const double rest = t_end - t;
+  if (rest > 1e-12 * h) {
+    st.step(f, t, x, rest);
+    f.project(x);
+  }
+  t = t_end;
+}
+
+}  // namespace detail
+
+// Integrates and records; never throws for a numerical or model-range failure
+// inside the run: that becomes ok = false with the history recorded so far.
+template <class Flight>
+RunResult run_flight(Flight& flight, double duration_s, double record_interval_s, const LoopSettings& settings,
+                     TimeHistory history) {
+  using State = typename Flight::State;
+  RunResult result;
+  result.history = std::move(history);
+  const long records = std::lround(duration_s / record_interval_s);
+  const bool adaptive = settings.integrator == IntegratorKind::DormandPrince54;
+  if (!adaptive) {
+    const double per_record = record_interval_s / settings.step_s;
+    if (std::abs(per_record - std::round(per_record)) > 1e-9 * per_record || per_record < 0.5) {
+      std::ostringstream m;
+      m << "step " << settings.step_s << " s does not divide the record interval " << record_interval_s << " s";
+      throw std::invalid_argument(m.str());
+    }
+  }
+  EulerStepper<State> euler;
+  Rk2HeunStepper<State> rk2;
+  Rk4Stepper<State> rk4;
+  DormandPrince54Stepper<State> dp54;
+  double h_adaptive = settings.step_s;
+  auto project = [&flight](State& s) { flight.project(s); };
+
+  // Advance (t, x) to t_end, which never lies beyond the next event.
+  auto advance = [&](double& t, State& x, double t_end) {
+    switch (settings.integrator) {
+      case IntegratorKind::Euler: detail::fixed_advance(euler, flight, t, x, t_end, settings.step_s); break;
+      case IntegratorKind::Rk2Heun: detail::fixed_advance(rk2, flight, t, x, t_end, settings.step_s); break;
+      case IntegratorKind::Rk4: detail::fixed_advance(rk4, flight, t, x, t_end, settings.step_s); break;
+      case IntegratorKind::DormandPrince54:
+        advance_adaptive(dp54, flight, project, t, x, t_end, settings.error_control, h_adaptive);
+        break;
+    }
+  };
+
+  State x = flight.initial_state();
+  double t = 0.0;
+  try {
+    flight.apply_event(0.0, x);
+    flight.record(result.history, 0.0, x);
+    for (long i = 0; i < records; ++i) {
+      // Record times from the integer count, never accumulated.
+      const double t_rec = (i + 1) * record_interval_s;
+      while (t < t_rec) {
+        const double t_event = flight.next_event_after(t);
+        const double t_end = t_event < t_rec ? t_event : t_rec;
+        advance(t, x, t_end);
+        if (t_end == t_event) flight.apply_event(t, x);
+        if (!x.allFinite()) throw std::runtime_error("state became non-finite");
+      }
+      t = t_rec;
+      flight.record(result.history, t_rec, x);
+    }
+    result.status = "ok";
+  } catch (const std::exception& e) {
+    result.ok = false;
+    std::ostringstream m;
+    m << "failed at t = " << t << " s: " << e.what();
+    result.status = m.str();
+  }
+  return result;
+}
+
+}  // namespace sixdof

@@ -6,6 +6,8 @@ target_link_libraries(sixdof_tests PRIVATE sixdof_core sixdof_reference sixdof_o
 target_compile_definitions(sixdof_tests PRIVATE
   SIXDOF_TEST_DATA_DIR="${SIXDOF_DEFAULT_DATA_DIR}"
   SIXDOF_TEST_CASES_DIR="${SIXDOF_CASES_DIR}"
-  SIXDOF_TEST_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
+  SIXDOF_TEST_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures"
+  SIXDOF_BINARY="$<TARGET_FILE:sixdof>")
+add_dependencies(sixdof_tests sixdof)  # the CLI tests run the executable
 include(GoogleTest)
 gtest_discover_tests(sixdof_tests DISCOVERY_TIMEOUT 60)

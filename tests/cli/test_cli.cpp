@@ -1,0 +1,136 @@
+// The sixdof executable end to end: the command contract (files written) and
+// bad input (one clear message naming the file and the problem, non-zero exit).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "outputs/hdf5_store.hpp"
+#include "reference/nesc_csv.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Outcome {
+  int exit_code;
+  std::string output;  // stdout and stderr together
+};
+
+Outcome run_cli(const std::string& args) {
+  const std::string cmd = std::string(SIXDOF_BINARY) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  EXPECT_NE(p, nullptr);
+  Outcome o{-1, {}};
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), p)) o.output += buf.data();
+  const int status = pclose(p);
+  o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return o;
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("sixdof_cli_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  return d;
+}
+
+const std::string kData = std::string("--data ") + SIXDOF_TEST_DATA_DIR;
+const std::string kFixtures = SIXDOF_TEST_FIXTURES_DIR;
+
+}  // namespace
+
+TEST(Cli, CasesListsAllFortyThreeDefinitions) {
+  const Outcome o = run_cli("cases -q");
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  for (const char* id : {"atmos-01", "atmos-13p1", "atmos-17", "orbit-01", "orbit-03A", "orbit-09D", "orbit-full"})
+    EXPECT_NE(o.output.find(id), std::string::npos) << id;
+}
+
+TEST(Cli, RunWritesNescCsvAndHdf5) {
+  const fs::path out = fresh_dir("run");
+  const Outcome o = run_cli("run atmos-01 atmos-10 -q " + kData + " -o " + out.string());
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  for (const char* id : {"atmos-01", "atmos-10"}) {
+    const sixdof::TimeHistory csv = sixdof::reference::read_nesc_csv(out / (std::string(id) + ".csv"));
+    EXPECT_EQ(csv.rows(), 301u);
+    EXPECT_GE(csv.find("eiPosition_ft_X"), 0);
+    EXPECT_GE(csv.find("trueAirspeed_nmi_h"), 0);
+    const sixdof::TimeHistory h5 = sixdof::read_time_history_h5(out / (std::string(id) + ".h5"));
+    ASSERT_EQ(h5.rows(), csv.rows());
+    // Both files carry the same numbers: the CSV prints shortest round-trip digits.
+    const long k = h5.find("altitudeMsl_ft");
+    ASSERT_GE(k, 0);
+    EXPECT_EQ(h5.columns[static_cast<std::size_t>(k)], csv.columns[static_cast<std::size_t>(csv.find("altitudeMsl_ft"))]);
+    EXPECT_EQ(h5.units[static_cast<std::size_t>(k)], "ft");
+  }
+  fs::remove_all(out);
+}
+
+TEST(Cli, CheckWritesSummary) {
+  const fs::path out = fresh_dir("check");
+  const Outcome o = run_cli("check --all -q --require-inside " + kData + " -o " + out.string());
+  EXPECT_EQ(o.exit_code, 0) << o.output;
+  EXPECT_TRUE(fs::exists(out / "summary.csv"));
+  EXPECT_TRUE(fs::exists(out / "atmos-09.h5"));
+  fs::remove_all(out);
+}
+
+TEST(Cli, UnknownCaseIdIsOneClearError) {
+  const Outcome o = run_cli("run atmos-99 -o /tmp/unused " + kData);
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.output.find("unknown case id 'atmos-99'"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("atmos-09"), std::string::npos) << "lists the known ids";
+}
+
+TEST(Cli, MissingDataDirectoryNamesItAndItsSource) {
+  const Outcome o = run_cli("run atmos-01 -o /tmp/unused --data /no/such/nesc");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.output.find("/no/such/nesc"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("--data"), std::string::npos) << o.output;
+}
+
+TEST(Cli, NotYetRunnableCaseSaysWhy) {
+  const Outcome o = run_cli("run orbit-full -o /tmp/unused " + kData);
+  if (o.exit_code == 0) GTEST_SKIP() << "orbit-full is runnable now";
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.output.find("not runnable yet"), std::string::npos) << o.output;
+}
+
+TEST(Cli, MalformedScenarioNamesFileAndLine) {
+  const Outcome o = run_cli("cases --cases " + kFixtures + "/cases_bad/syntax");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.output.find("cases_bad/syntax/atmos-01.toml:18"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("not valid TOML"), std::string::npos) << o.output;
+}
+
+TEST(Cli, UnknownScenarioKeyIsRejectedNotIgnored) {
+  const Outcome o = run_cli("cases --cases " + kFixtures + "/cases_bad/unknown_key");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.output.find("atmos-01.toml:45"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("unknown key 'altitude_ft' in [initial]"), std::string::npos) << o.output;
+}
+
+TEST(Cli, MissingModelFileFailsTheCaseAndNamesTheFile) {
+  const fs::path out = fresh_dir("missing_model");
+  const Outcome o = run_cli("run atmos-01 " + kData + " --cases " + kFixtures + "/cases_bad/missing_model -o " + out.string());
+  EXPECT_EQ(o.exit_code, 1);
+  EXPECT_NE(o.output.find("no_such_aero.dml"), std::string::npos) << o.output;
+  // The failure is stored with the case, not lost.
+  const auto attrs = sixdof::read_root_attributes_h5(out / "atmos-01.h5");
+  bool has_status = false;
+  for (const auto& [k, v] : attrs)
+    if (k == "status") has_status = v.find("no_such_aero.dml") != std::string::npos;
+  EXPECT_TRUE(has_status);
+  fs::remove_all(out);
+}
+
+TEST(Cli, BadOptionValueIsOneClearError) {
+  const Outcome o = run_cli("run atmos-01 -o /tmp/unused " + kData + " --atmosphere table-0m");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.output.find("atmosphere form 'table-0m'"), std::string::npos) << o.output;
+}

@@ -18,6 +18,7 @@ find_package(CLI11 REQUIRED)
 find_package(pugixml REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+pkg_check_modules(ERFA REQUIRED IMPORTED_TARGET erfa)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 

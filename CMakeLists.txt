@@ -27,12 +27,20 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 set(SIXDOF_DEFAULT_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/nesc" CACHE PATH "Default NESC data directory")
 set(SIXDOF_CASES_DIR "${CMAKE_SOURCE_DIR}/reference/cases" CACHE PATH "Scenario catalog directory")
 
+# The revision stored in every batch store (docs/batch.md).
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE SIXDOF_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT SIXDOF_GIT_REVISION)
+  set(SIXDOF_GIT_REVISION "unknown")
+endif()
+
 add_subdirectory(core)
 add_subdirectory(reference)
 add_subdirectory(outputs)
 add_subdirectory(sweeps)
 add_subdirectory(batch)
 add_subdirectory(cli)
+add_subdirectory(bench)
 
 if(SIXDOF_BUILD_TESTS)
   enable_testing()

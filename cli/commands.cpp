@@ -9,6 +9,9 @@
 #include <sstream>
 
 #include "batch/case_runner.hpp"
+#include "core/math/units.hpp"
+#include "core/scenario/aircraft_flight.hpp"
+#include "core/vehicle/daveml/model.hpp"
 #include "outputs/hdf5_store.hpp"
 #include "outputs/nesc_csv_writer.hpp"
 #include "reference/catalog.hpp"
@@ -30,10 +33,16 @@ fs::path cases_dir(const CommonOptions& opt) {
 RunSettings run_settings(const CommonOptions& opt) {
   RunSettings s;
   s.integrator = integrator_from_name(opt.integrator);
-  if (!(opt.step_s > 0.0)) throw std::invalid_argument("--step must be positive");
-  s.step_s = opt.step_s;
+  if (opt.step_s) {
+    if (!(*opt.step_s > 0.0)) throw std::invalid_argument("--step must be positive");
+    s.step_s = *opt.step_s;
+    s.step_from_scenario = false;
+  } else {
+    s.step_from_scenario = true;
+  }
   s.atmosphere = sweeps::parse_atmosphere_form(opt.atmosphere);
   s.gravity_direction = sweeps::parse_gravity_direction(opt.gravity_direction);
+  s.trim_definition = trim_definition_from_name(opt.trim_definition);
   return s;
 }
 
@@ -151,6 +160,63 @@ int cmd_cases(const CommonOptions& opt) {
       std::cout << std::setw(25) << "" << "verifies: " << s.verifies << "\n";
       if (!s.runnable) std::cout << std::setw(25) << "" << "why not yet: " << s.not_runnable_reason << "\n";
     }
+  }
+  return 0;
+}
+
+int cmd_daveml_check(const std::string& file, bool quiet) {
+  const daveml::Model model = daveml::Model::load(file);
+  const std::vector<daveml::Model::ShotResult> results = model.run_check_data();
+  std::size_t failed = 0;
+  for (const auto& r : results) {
+    if (!r.pass) ++failed;
+    if (quiet && r.pass) continue;
+    std::cout << (r.pass ? "pass  " : "FAIL  ") << std::left << std::setw(28) << r.shot << " " << std::setw(34)
+              << (r.internal_value ? r.signal + " (internal)" : r.signal) << std::right << std::setprecision(12)
+              << " expected " << std::setw(20) << r.expected << " actual " << std::setw(20) << r.actual
+              << " |diff| " << std::setprecision(3) << std::abs(r.actual - r.expected) << " tol " << r.tolerance
+              << "\n";
+  }
+  std::cout << file << ": " << model.static_shot_count() << " staticShot(s), " << results.size() << " check(s), "
+            << failed << " failed\n";
+  return failed ? 1 : 0;
+}
+
+int cmd_trim(const CommonOptions& opt, const std::string& id, bool only_selected_definition) {
+  using namespace units;
+  const reference::Catalog catalog = reference::Catalog::load(cases_dir(opt));
+  const Scenario& s = catalog.find(id);  // trimming needs the definition, not runnable = true
+  if (!s.aircraft) throw std::invalid_argument("case " + id + " has no [trim]: not an aircraft case");
+  const fs::path data_dir = reference::resolve_data_dir(opt.data_dir, SIXDOF_DEFAULT_DATA_DIR);
+  RunSettings settings = run_settings(opt);
+  const AircraftModel model = load_aircraft_model(*s.aircraft, data_dir);
+  std::vector<TrimDefinition> defs{TrimDefinition::ZeroInertialRate, TrimDefinition::FollowEarthCurvaturePitch,
+                                   TrimDefinition::HoldLocalLevel};
+  if (only_selected_definition) defs = {settings.trim_definition};
+  std::cout << id << ": wings-level unaccelerated flight, " << sweeps::describe(settings) << "\n";
+  for (TrimDefinition d : defs) {
+    settings.trim_definition = d;
+    const AircraftFlight flight(s, model, settings);
+    const AircraftTrim& tr = flight.trim();
+    std::cout << std::fixed << "\n  definition " << trim_definition_name(d) << " (" << tr.iterations
+              << " Newton iterations)\n"
+              << std::setprecision(10) << "    pitch          " << tr.pitch_rad * kRadToDeg << " deg\n"
+              << "    alpha          " << tr.alpha_rad * kRadToDeg << " deg\n"
+              << "    throttle trim  " << tr.throttle_frac << " (trimmedPilotControl_throttle)\n"
+              << "    long stick     " << tr.long_stick_frac << " (trimmedPilotControl_long, + aft)\n"
+              << "    elevator       " << tr.elevator_rad * kRadToDeg << " deg (+ TED)\n"
+              << "    power lever    " << tr.power_lever_frac * 100.0 << " %\n"
+              << std::setprecision(6) << "    TAS " << tr.tas_m_s / kKnotToMPerS << " kt, EAS "
+              << tr.eas_m_s / kKnotToMPerS << " kt, Mach " << tr.mach << "\n"
+              << std::setprecision(12) << "    w_IB_B         [" << tr.w_IB_B.x() * kRadToDeg << ", "
+              << tr.w_IB_B.y() * kRadToDeg << ", " << tr.w_IB_B.z() * kRadToDeg << "] deg/s\n"
+              << std::scientific << std::setprecision(3) << "    residual dv_B  [" << tr.residual.dv_B_m_s2.x() << ", "
+              << tr.residual.dv_B_m_s2.y() << ", " << tr.residual.dv_B_m_s2.z() << "] m/s^2\n"
+              << "    residual dw_B  [" << tr.residual.dw_B_rad_s2.x() << ", " << tr.residual.dw_B_rad_s2.y() << ", "
+              << tr.residual.dw_B_rad_s2.z() << "] rad/s^2\n"
+              << "    tolerance (u', w', q') [" << tr.tolerance.x() << ", " << tr.tolerance.y() << ", "
+              << tr.tolerance.z() << "]; v', p', r' are not trimmed (wings level, no sideslip)\n"
+              << std::defaultfloat;
   }
   return 0;
 }

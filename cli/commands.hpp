@@ -11,16 +11,40 @@ struct CommonOptions {
   std::optional<std::string> data_dir;   // --data
   std::optional<std::string> cases_dir;  // --cases
   std::string integrator = "rk4";
-  double step_s = 0.005;
+  std::optional<double> step_s;  // unset: each case's own step
   std::string atmosphere = "equations";
   std::string gravity_direction = "full";
+  std::string trim_definition = "hold-local-level";
   bool quiet = false;
 };
 
 int cmd_cases(const CommonOptions& opt);
+// Runs every checkData staticShot of a DAVE-ML file; 0 if all pass, 1 otherwise.
+int cmd_daveml_check(const std::string& file, bool quiet);
+// Trims an aircraft case with each of the three trim definitions (or only the
+// one given with --trim-definition) and prints the solution and residuals.
+int cmd_trim(const CommonOptions& opt, const std::string& id, bool only_selected_definition);
 int cmd_run(const CommonOptions& opt, const std::vector<std::string>& ids, const std::string& out_dir);
 int cmd_check(const CommonOptions& opt, const std::string& out_dir, bool require_inside);
 int cmd_compare(const CommonOptions& opt, std::vector<std::string> ids, bool all,
                 const std::optional<std::string>& results_dir, const std::optional<std::string>& out_dir);
+
+// sweep and mc: a spec file, or the grid from options.
+struct BatchCommandOptions {
+  std::string command;                 // "sweep" | "mc"
+  std::optional<std::string> spec_file;
+  std::string out;
+  int threads = 0;
+  bool resume = false;
+  std::optional<long> sample;
+  std::vector<std::string> cases, integrators, atmospheres, gravity_directions, constants;
+  std::vector<double> steps_s;
+  std::vector<int> lags;
+  std::string option_text;             // the options as given, stored with the results
+};
+int cmd_batch(const CommonOptions& opt, const BatchCommandOptions& b);
+int cmd_export(const std::string& store, std::size_t variant, const std::string& out);
+// The standard performance workloads; --mc10k adds the 10,000-sample Monte-Carlo.
+int cmd_bench(const CommonOptions& opt, bool json, bool with_mc10k);
 
 }  // namespace sixdof::cli

@@ -16,9 +16,12 @@ int main(int argc, char** argv) {
     sub->add_flag("-q,--quiet", opt.quiet, "print only errors and the final summary");
     if (!with_run_settings) return;
     sub->add_option("--integrator", opt.integrator, "euler | rk2 | rk4 | dp54")->capture_default_str();
-    sub->add_option("--step", opt.step_s, "integration step [s] (initial step for dp54)")->capture_default_str();
+    sub->add_option("--step", opt.step_s, "integration step [s] (initial step for dp54 and rkf78); default: the case's own (5 ms atmospheric, 1 s orbital)");
     sub->add_option("--atmosphere", opt.atmosphere, "equations | table-<step>m, e.g. table-1000m")->capture_default_str();
     sub->add_option("--gravity-direction", opt.gravity_direction, "full | geocentric")->capture_default_str();
+    sub->add_option("--trim-definition", opt.trim_definition,
+                    "aircraft trim: zero-inertial-rate | follow-earth-curvature-pitch | hold-local-level")
+        ->capture_default_str();
   };
 
   auto* cases = app.add_subcommand("cases", "list the case ids, whether each runs, and what it verifies\n  example: sixdof cases");
@@ -54,6 +57,63 @@ int main(int argc, char** argv) {
   compare->add_option("-o,--out", cmp_out, "write OUT/summary.csv");
   add_common(compare, true);
 
+  std::string dml_file;
+  auto* dml_check = app.add_subcommand("daveml-check", "run every checkData staticShot of a DAVE-ML file against its tolerance\n"
+                                                      "  example: sixdof daveml-check F16_aero.dml");
+  dml_check->add_option("file", dml_file, "DAVE-ML (.dml) file")->required();
+  dml_check->add_flag("-q,--quiet", opt.quiet, "print only failures and the summary");
+
+  std::string trim_id;
+  auto* trim = app.add_subcommand("trim", "trim an aircraft case (all three straight-and-level definitions unless\n"
+                                          "  --trim-definition is given) and print pitch, controls, rates and residuals\n"
+                                          "  example: sixdof trim atmos-11");
+  trim->add_option("case", trim_id, "case id of an aircraft case (atmos-11 .. atmos-16)")->required();
+  add_common(trim, true);
+
+  BatchCommandOptions sweep_opt, mc_opt;
+  auto add_batch = [&](const char* name, const char* help, BatchCommandOptions& b) {
+    b.command = name;
+    auto* sub = app.add_subcommand(name, help);
+    sub->add_option("spec", b.spec_file, "variant spec (TOML, docs/batch.md)");
+    sub->add_option("-o,--out", b.out, "the batch store (HDF5); summaries go next to it")->required();
+    sub->add_option("--threads", b.threads, "worker threads (default: all cores)");
+    sub->add_flag("--resume", b.resume, "finish an interrupted store without redoing finished variants");
+    sub->add_option("--case", b.cases, "case ids (or 'all'), instead of a spec file");
+    sub->add_option("--integrators", b.integrators, "grid: integrators")->delimiter(',');
+    sub->add_option("--steps", b.steps_s, "grid: steps [s]")->delimiter(',');
+    sub->add_option("--atmospheres", b.atmospheres, "grid: atmosphere forms")->delimiter(',');
+    sub->add_option("--gravity-directions", b.gravity_directions, "grid: full, geocentric")->delimiter(',');
+    sub->add_option("--constants", b.constants, "grid: si, spreadsheet")->delimiter(',');
+    sub->add_option("--lags", b.lags, "grid: recording lag in integration frames")->delimiter(',');
+    sub->add_option("--data", opt.data_dir, "NESC data directory");
+    sub->add_option("--cases", opt.cases_dir, "scenario catalog directory");
+    sub->add_flag("-q,--quiet", opt.quiet, "no progress display");
+    return sub;
+  };
+  auto* sweep = add_batch("sweep", "run a grid of implementation choices into one store\n"
+                                   "  examples: sixdof sweep sweeps/examples/atmos-09-integrators.toml -o sweep.h5\n"
+                                   "            sixdof sweep --case atmos-09 --integrators rk4,euler --steps 0.01,0.001 -o s.h5",
+                          sweep_opt);
+  auto* mc = add_batch("mc", "run a Monte-Carlo spec into one store, with statistics\n"
+                             "  example: sixdof mc sweeps/examples/atmos-09-mc.toml -o mc.h5",
+                       mc_opt);
+  long mc_sample = -1;
+  mc->add_option("--sample", mc_sample, "re-run only sample K (same numbers as in the full run)");
+  std::string export_store, export_out;
+  std::size_t export_variant = 0;
+  auto* exp = app.add_subcommand("export", "write one variant of a store as a NESC-format CSV\n"
+                                           "  example: sixdof export mc.h5 --variant 17 -o sample17.csv");
+  exp->add_option("store", export_store, "batch store")->required();
+  exp->add_option("--variant", export_variant, "variant index (see the .summary.csv)")->required();
+  exp->add_option("-o,--out", export_out, "CSV file")->required();
+
+  bool bench_json = false, bench_mc10k = false;
+  auto* bench = app.add_subcommand("bench", "measure steps per second of the standard workloads (docs/performance.md)\n"
+                                            "  example: sixdof bench --json");
+  bench->add_flag("--json", bench_json, "print JSON");
+  bench->add_flag("--mc10k", bench_mc10k, "also the 10,000-sample Monte-Carlo of case 9 (about a minute)");
+  add_common(bench, false);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -61,8 +121,18 @@ int main(int argc, char** argv) {
   }
   try {
     if (*cases) return cmd_cases(opt);
+    if (*dml_check) return cmd_daveml_check(dml_file, opt.quiet);
+    if (*trim) return cmd_trim(opt, trim_id, trim->count("--trim-definition") > 0);
     if (*run) return cmd_run(opt, run_ids, run_out);
     if (*check) return cmd_check(opt, check_out, require_inside);
+    if (*sweep || *mc) {
+      BatchCommandOptions& b = *sweep ? sweep_opt : mc_opt;
+      if (*mc && mc_sample >= 0) b.sample = mc_sample;
+      for (int i = 1; i < argc; ++i) b.option_text += std::string(i > 1 ? " " : "") + argv[i];
+      return cmd_batch(opt, b);
+    }
+    if (*exp) return cmd_export(export_store, export_variant, export_out);
+    if (*bench) return cmd_bench(opt, bench_json, bench_mc10k);
     if (*compare) return cmd_compare(opt, cmp_ids, cmp_all, cmp_results, cmp_out);
   } catch (const std::exception& e) {
     std::cerr << "sixdof: error: " << e.what() << "\n";

@@ -4,6 +4,9 @@ add_library(sixdof_reference STATIC
   nesc_csv.cpp
   comparison.cpp
   catalog.cpp
+  catalog_orbital.cpp
+  catalog_aircraft.cpp
+  catalog_rocket.cpp
 )
 target_include_directories(sixdof_reference PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_features(sixdof_reference PUBLIC cxx_std_20)

@@ -9,6 +9,9 @@
 #include "reference/scenario_reader.hpp"
 
 namespace sixdof::reference {
+
+void read_orbital_case(const ScenarioReader& r, const toml::table& root, Scenario& s);  // catalog_orbital.cpp
+
 namespace {
 
 using units::kDegToRad;
@@ -125,10 +128,21 @@ Scenario load_scenario(const std::filesystem::path& file) {
   if (!(s.record_interval_s > 0.0)) r.fail(root.get("record_interval_s"), "record_interval_s must be positive");
   // The full definition is read only for runnable cases; the others are
   // catalog entries until the code that runs them exists.
+  if (!s.runnable && s.category == "atmospheric" && root.get("trim")) {
+    // Aircraft cases are read and validated even when not runnable, so that
+    // `sixdof trim` and the tests can use them.
+    read_aircraft_case(r, root, s);
+  }
   if (s.runnable) {
     // One reader per kind of case, each strict about its own sections.
     if (s.category == "atmospheric" && !root.get("trim") && !root.get("propulsion")) {
       read_coefficient_aero_case(r, root, s);
+    } else if (s.category == "atmospheric" && root.get("trim")) {
+      read_aircraft_case(r, root, s);
+    } else if (s.category == "atmospheric" && root.get("propulsion")) {
+      read_rocket_case(r, root, s);  // catalog_rocket.cpp
+    } else if (s.category == "orbital") {
+      read_orbital_case(r, root, s);  // catalog_orbital.cpp
     } else {
       r.fail(root.get("runnable"), "runnable = true, but sixdof has no runner for this kind of case yet");
     }

@@ -87,5 +87,9 @@ class ScenarioReader {
 // Sections every atmospheric case has: [environment] and [initial] (SI on return).
 void read_environment(const ScenarioReader& r, const toml::table& root, Scenario& s);
 void read_initial(const ScenarioReader& r, const toml::table& root, Scenario& s);
+// The aircraft cases ([trim] present): reference/catalog_aircraft.cpp.
+void read_aircraft_case(const ScenarioReader& r, const toml::table& root, Scenario& s);
+// Case 17, the two-stage rocket (catalog_rocket.cpp).
+void read_rocket_case(const ScenarioReader& r, const toml::table& root, Scenario& s);
 
 }  // namespace sixdof::reference

@@ -3,11 +3,36 @@
 #include <charconv>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 namespace sixdof::sweeps {
 
 Atmosphere parse_atmosphere_form(const std::string& text) {
   if (text == "equations") return Atmosphere::equations();
+  if (text == "table-1000m-500m") {
+    // sixdof's definition (docs/batch.md): 1000 m to the tropopause, 500 m above.
+    std::vector<double> z;
+    for (double h = 0.0; h < 11000.0; h += 1000.0) z.push_back(h);
+    for (double h = 11000.0; h < us1976::kLowerTopAltitude_m; h += 500.0) z.push_back(h);
+    z.push_back(us1976::kLowerTopAltitude_m);
+    return Atmosphere::table(std::move(z));
+  }
+  if (text.rfind("table:", 0) == 0) {
+    std::vector<double> z;
+    std::string rest = text.substr(6);
+    std::size_t pos = 0;
+    while (pos <= rest.size()) {
+      const std::size_t comma = std::min(rest.find(',', pos), rest.size());
+      const std::string item = rest.substr(pos, comma - pos);
+      double v = 0.0;
+      const auto [ptr, ec] = std::from_chars(item.data(), item.data() + item.size(), v);
+      if (item.empty() || ec != std::errc() || ptr != item.data() + item.size())
+        throw std::invalid_argument("atmosphere form '" + text + "': breakpoint '" + item + "' is not a number of metres");
+      z.push_back(v);
+      pos = comma + 1;
+    }
+    return Atmosphere::table(std::move(z));
+  }
   const std::string prefix = "table-";
   if (text.rfind(prefix, 0) == 0 && text.size() > prefix.size() + 1 && text.back() == 'm') {
     const std::string num = text.substr(prefix.size(), text.size() - prefix.size() - 1);
@@ -15,7 +40,7 @@ Atmosphere parse_atmosphere_form(const std::string& text) {
     const auto [ptr, ec] = std::from_chars(num.data(), num.data() + num.size(), step_m);
     if (ec == std::errc() && ptr == num.data() + num.size() && step_m > 0.0) return Atmosphere::table_uniform(step_m);
   }
-  throw std::invalid_argument("atmosphere form '" + text + "': expected 'equations' or 'table-<step>m' (e.g. table-1000m)");
+  throw std::invalid_argument("atmosphere form '" + text + "': expected 'equations', 'table-<step>m' (e.g. table-1000m), 'table-1000m-500m' or 'table:<metres,...>'");
 }
 
 GravityDirection parse_gravity_direction(const std::string& text) {
@@ -31,7 +56,9 @@ std::string gravity_direction_name(GravityDirection d) {
 std::string describe(const RunSettings& s) {
   std::ostringstream o;
   o << integrator_name(s.integrator);
-  if (s.integrator == IntegratorKind::DormandPrince54)
+  if (s.step_from_scenario)
+    o << ", the case's step";
+  else if (is_adaptive(s.integrator))
     o << ", rtol " << s.error_control.rtol << ", atol " << s.error_control.atol;
   else
     o << ", step " << s.step_s << " s";

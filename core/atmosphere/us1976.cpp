@@ -63,6 +63,7 @@ AtmosphereState equations(double z_m) {
       << kMaxAltitude_m << "] m";
     throw AtmosphereRangeError(m.str());
   }
+  if (z_m > kLowerTopAltitude_m) return upper_equations(z_m);
   const double H = geopotential_from_geometric_m(z_m);
   std::size_t i = kLayers.size() - 1;
   while (i > 0 && H < kLayers[i].h_base_m) --i;
@@ -94,13 +95,34 @@ Atmosphere Atmosphere::table(std::vector<double> breakpoints_m) {
 Atmosphere Atmosphere::table_uniform(double step_m) {
   if (!(step_m > 0.0)) throw std::invalid_argument("atmosphere table step must be positive");
   std::vector<double> z;
-  for (double h = 0.0; h < us1976::kMaxAltitude_m; h += step_m) z.push_back(h);
+  for (double h = 0.0; h < us1976::kLowerTopAltitude_m; h += step_m) z.push_back(h);
+  for (double h = us1976::kLowerTopAltitude_m; h < us1976::kMaxAltitude_m; h += step_m) z.push_back(h);
   z.push_back(us1976::kMaxAltitude_m);
   return table(std::move(z));
 }
 
+Atmosphere Atmosphere::with_above_86km(Above86km above) const {
+  Atmosphere a = *this;
+  a.above_ = above;
+  return a;
+}
+
 AtmosphereState Atmosphere::at(double h_m) const {
+  if (h_m > us1976::kLowerTopAltitude_m && above_ != Above86km::Standard && h_m <= us1976::kMaxAltitude_m) {
+    if (above_ == Above86km::Vacuum) return {0.0, 0.0, 0.0, 0.0};
+    // Isothermal continuation of the top layer (eq. 33b with L = 0 from 86 km).
+    const AtmosphereState top = us1976::equations(us1976::kLowerTopAltitude_m);
+    const double dH = us1976::geopotential_from_geometric_m(h_m) -
+                      us1976::geopotential_from_geometric_m(us1976::kLowerTopAltitude_m);
+    constexpr double kGMR = us1976::kG0_m_s2 * us1976::kM0_kg_kmol / us1976::kRstar_J_kmolK;
+    const double f = std::exp(-kGMR * dH / top.temperature_K);
+    return {top.temperature_K, top.pressure_Pa * f, top.density_kg_m3 * f, top.speed_of_sound_m_s};
+  }
   if (form_ == Form::Equations) return us1976::equations(h_m);
+  return tabulated(h_m);
+}
+
+AtmosphereState Atmosphere::tabulated(double h_m) const {
   if (!(h_m >= z_m_.front() && h_m <= z_m_.back())) {
     std::ostringstream m;
     m << "altitude " << h_m << " m is outside the atmosphere table [" << z_m_.front() << ", " << z_m_.back()
@@ -119,9 +141,11 @@ AtmosphereState Atmosphere::at(double h_m) const {
 }
 
 std::string Atmosphere::description() const {
-  if (form_ == Form::Equations) return "US 1976 equations";
   std::ostringstream s;
-  s << "US 1976 table, " << z_m_.size() << " breakpoints " << z_m_.front() << ".." << z_m_.back() << " m";
+  if (form_ == Form::Equations) s << "US 1976 equations";
+  else s << "US 1976 table, " << z_m_.size() << " breakpoints " << z_m_.front() << ".." << z_m_.back() << " m";
+  if (above_ == Above86km::Vacuum) s << ", vacuum above 86 km";
+  if (above_ == Above86km::Isothermal) s << ", isothermal above 86 km";
   return s.str();
 }
 

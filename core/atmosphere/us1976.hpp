@@ -1,6 +1,12 @@
-// U.S. Standard Atmosphere 1976 (NOAA-S/T 76-1562), lower part, 0-86 km
+// U.S. Standard Atmosphere 1976 (NOAA-S/T 76-1562), -5 km to 1000 km
 // geometric (-5 km allowed below sea level, as the standard's tables start
-// there). Two forms, as the NESC tools used them:
+// there). Up to 86 km: the hydrostatic layers of the molecular-scale
+// temperature. Above 86 km (us1976_upper.cpp): the standard's kinetic
+// temperature profile (eqs. 25-31) and the number densities of N2, O, O2, Ar,
+// He (diffusion with eddy mixing and vertical flux, eqs. 32-38) and H (eq. 39),
+// integrated from their 86 km (H: 500 km) values; p = n k T, rho = sum n_i M_i / N_A.
+// The standard defines no speed of sound above 86 km: the state carries NaN there.
+// Two forms, as the NESC tools used them:
 //   AtmosphereForm::Equations  - the standard's hydrostatic equations per
 //                                geopotential layer (eqs. 23, 33a/b, 42, 50);
 //   AtmosphereForm::Table      - the same evaluated at chosen geometric-altitude
@@ -36,11 +42,29 @@ inline constexpr double kRstar_J_kmolK = 8314.32;     // gas constant as the 197
 inline constexpr double kM0_kg_kmol = 28.9644;
 inline constexpr double kGamma = 1.4;
 inline constexpr double kMinAltitude_m = -5000.0;
-inline constexpr double kMaxAltitude_m = 86000.0;
+inline constexpr double kLowerTopAltitude_m = 86000.0;  // top of the hydrostatic (mixed) part
+inline constexpr double kMaxAltitude_m = 1000000.0;
 double geopotential_from_geometric_m(double z_m);
 // The standard's equations at geometric altitude z.
 AtmosphereState equations(double z_m);
+// The part above 86 km alone, for 86 km < z <= 1000 km (equations() calls it).
+AtmosphereState upper_equations(double z_m);
+// Kinetic temperature above 86 km (eqs. 25-31) and its gradient dT/dz [K/m].
+double upper_kinetic_temperature_K(double z_m, double* dT_dz_K_m = nullptr);
+// Number densities [1/m^3] of N2, O, O2, Ar, He, H above 86 km (table 4 order).
+struct UpperComposition {
+  double T_K;
+  double n_m3[6];
+};
+UpperComposition upper_composition(double z_m);
 }  // namespace us1976
+
+// What sits above 86 km: the standard (default), nothing (tools whose
+// atmosphere ends at 86 km and give zero density above, as SIM 04/05 of case 17
+// record), or the 86 km molecular-scale temperature held constant with the
+// hydrostatic pressure decay continued (as SIM 06 of case 17 records: T and a
+// frozen at their 86 km values). A sweep variant; not used by cases 1-16.
+enum class Above86km { Standard, Vacuum, Isothermal };
 
 class Atmosphere {
  public:
@@ -48,15 +72,21 @@ class Atmosphere {
   static Atmosphere equations();
   // Breakpoints in geometric metres, strictly increasing, inside the model range.
   static Atmosphere table(std::vector<double> breakpoints_m);
-  // The NESC-style tables: every step_m from 0 to 86 km.
+  // The NESC-style tables: every step_m from 0 to 1000 km, plus 86 km itself
+  // (so the breakpoints below 86 km are those of a table that ends there).
   static Atmosphere table_uniform(double step_m);
+  // The same model with another treatment of the region above 86 km.
+  Atmosphere with_above_86km(Above86km above) const;
 
   AtmosphereState at(double h_geometric_m) const;
   Form form() const { return form_; }
+  Above86km above_86km() const { return above_; }
   std::string description() const;
 
  private:
+  AtmosphereState tabulated(double h_m) const;
   Form form_ = Form::Equations;
+  Above86km above_ = Above86km::Standard;
   std::vector<double> z_m_;
   std::vector<AtmosphereState> states_;
 };

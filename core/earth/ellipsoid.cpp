@@ -5,6 +5,8 @@
 namespace sixdof {
 
 EarthModel wgs84_rotating() { return {"WGS-84 rotating", 6378137.0, 1.0 / 298.257223563, 7.292115e-5}; }
+// The round-Earth cases use inverse-square gravity; J2 is kept at its WGS-84
+// value but only matters if a variant selects J2 on the sphere.
 EarthModel round_rotating() { return {"round rotating", 6371007.1809, 0.0, 7.292115e-5}; }
 EarthModel round_nonrotating() { return {"round non-rotating", 6371007.1809, 0.0, 0.0}; }
 

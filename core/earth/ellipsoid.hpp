@@ -21,6 +21,8 @@ struct EarthModel {
   double a_m;               // equatorial radius
   double f;                 // flattening (0 for a sphere)
   double omega_rad_s;       // rotation rate about +z (0 = non-rotating)
+  double mu_m3_s2 = 3.986004418e14;  // GM, WGS-84 (with atmosphere)
+  double j2 = 1.08262982e-3;         // NESC workbook r11 (CASES.md §0); reference radius a_m
   double e2() const { return f * (2.0 - f); }
   double b_m() const { return a_m * (1.0 - f); }
   Vector3 omega_IE_E() const { return Vector3(0.0, 0.0, omega_rad_s); }

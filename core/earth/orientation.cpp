@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include <erfa.h>
+#include <erfam.h>
 
 namespace sixdof {
 namespace {

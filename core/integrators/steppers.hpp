@@ -11,8 +11,10 @@
 
 namespace sixdof {
 
-enum class IntegratorKind { Euler, Rk2Heun, Rk4, DormandPrince54 };
-IntegratorKind integrator_from_name(const std::string& name);  // "euler" | "rk2" | "rk4" | "dp54"
+enum class IntegratorKind { Euler, Rk2Heun, Rk3, Rk4, AdamsBashforthMoulton4, DormandPrince54, Fehlberg78 };
+// "euler" | "rk2" | "rk3" | "rk4" | "abm4" | "dp54" | "rkf78"
+IntegratorKind integrator_from_name(const std::string& name);
+bool is_adaptive(IntegratorKind kind);
 std::string integrator_name(IntegratorKind kind);
 int integrator_order(IntegratorKind kind);
 
@@ -47,6 +49,26 @@ struct Rk2HeunStepper {
   }
 };
 
+// Kutta's third-order method:  0   |
+//                               1/2 | 1/2
+//                               1   | -1  2
+//                               ----+-------------
+//                                   | 1/6 2/3 1/6
+template <class X>
+struct Rk3Stepper {
+  static constexpr int kOrder = 3;
+  X k1, k2, k3, xt;
+  template <class F>
+  void step(F& f, double t, X& x, double h) {
+    f(t, x, k1);
+    xt = x + (0.5 * h) * k1;
+    f(t + 0.5 * h, xt, k2);
+    xt = x + h * (2.0 * k2 - k1);
+    f(t + h, xt, k3);
+    x += (h / 6.0) * (k1 + 4.0 * k2 + k3);
+  }
+};
+
 // Classical Runge-Kutta:  0   |
 //                         1/2 | 1/2
 //                         1/2 | 0   1/2
@@ -67,6 +89,49 @@ struct Rk4Stepper {
     xt = x + h * k3;
     f(t + h, xt, k4);
     x += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+  }
+};
+
+// Adams-Bashforth-Moulton 4, PECE: predictor
+//   x_p = x_n + h/24 (55 f_n - 59 f_n-1 + 37 f_n-2 - 9 f_n-3),
+// corrector x_n+1 = x_n + h/24 (9 f(x_p) + 19 f_n - 5 f_n-1 + f_n-2).
+// The past derivatives are scratch of this stepper (one per task), not part of
+// the vehicle state. The history restarts with classical RK4 steps whenever
+// the step size changes or the step does not continue from the last one
+// (events, the first steps, a projection such as attitude renormalisation is
+// allowed: it only perturbs the state at round-off level).
+template <class X>
+struct AdamsBashforthMoulton4Stepper {
+  static constexpr int kOrder = 4;
+  Rk4Stepper<X> starter;
+  X f0, f1, f2, f3, xp, fp;  // f0 = f(t_n), f1 = f(t_n-1), ...
+  int history = 0;           // how many consecutive past derivatives are valid
+  double t_last = 0.0, h_last = 0.0;
+  void reset() { history = 0; }
+  template <class F>
+  void step(F& f, double t, X& x, double h) {
+    if (history > 0 && (h != h_last || std::abs(t - t_last) > 1e-9 * h)) history = 0;
+    if (history < 3) {
+      // Starter: derivative at the start of this step joins the history.
+      f(t, x, fp);
+      f3 = f2;
+      f2 = f1;
+      f1 = f0;
+      f0 = fp;
+      starter.step(f, t, x, h);
+      ++history;
+    } else {
+      f(t, x, fp);
+      f3 = f2;
+      f2 = f1;
+      f1 = f0;
+      f0 = fp;
+      xp = x + (h / 24.0) * (55.0 * f0 - 59.0 * f1 + 37.0 * f2 - 9.0 * f3);
+      f(t + h, xp, fp);
+      x += (h / 24.0) * (9.0 * fp + 19.0 * f0 - 5.0 * f1 + f2);
+    }
+    t_last = t + h;
+    h_last = h;
   }
 };
 
@@ -141,11 +206,71 @@ struct DormandPrince54Stepper {
   }
 };
 
+// Fehlberg (1968) RK7(8), 13 stages, 7th-order solution propagated with the
+// 8th-order estimate for error control (NASA TR R-287, Table X):
+//   c  = 0, 2/27, 1/9, 1/6, 5/12, 1/2, 5/6, 1/6, 2/3, 1/3, 1, 0, 1
+//   a  = rows of kA below (a_ij, j < i)
+//   b7 = 41/840, 0,0,0,0, 34/105, 9/35, 9/35, 9/280, 9/280, 41/840, 0, 0
+//   b8 = 0, 0,0,0,0, 34/105, 9/35, 9/35, 9/280, 9/280, 0, 41/840, 41/840
+//   error estimate b7 - b8 = 41/840 (k1 + k11 - k12 - k13)
+template <class X>
+struct Fehlberg78Stepper {
+  static constexpr int kOrder = 7;
+  X k[13];
+  X xt, x7;
+  template <class F>
+  bool try_step(F& f, double t, X& x, double h, const ErrorControl& ec, double& h_next) {
+    static constexpr double c[13] = {0.0, 2.0 / 27, 1.0 / 9, 1.0 / 6, 5.0 / 12, 0.5, 5.0 / 6, 1.0 / 6, 2.0 / 3,
+                                     1.0 / 3, 1.0, 0.0, 1.0};
+    static constexpr double a[13][12] = {
+        {},
+        {2.0 / 27},
+        {1.0 / 36, 1.0 / 12},
+        {1.0 / 24, 0, 1.0 / 8},
+        {5.0 / 12, 0, -25.0 / 16, 25.0 / 16},
+        {1.0 / 20, 0, 0, 1.0 / 4, 1.0 / 5},
+        {-25.0 / 108, 0, 0, 125.0 / 108, -65.0 / 27, 125.0 / 54},
+        {31.0 / 300, 0, 0, 0, 61.0 / 225, -2.0 / 9, 13.0 / 900},
+        {2.0, 0, 0, -53.0 / 6, 704.0 / 45, -107.0 / 9, 67.0 / 90, 3.0},
+        {-91.0 / 108, 0, 0, 23.0 / 108, -976.0 / 135, 311.0 / 54, -19.0 / 60, 17.0 / 6, -1.0 / 12},
+        {2383.0 / 4100, 0, 0, -341.0 / 164, 4496.0 / 1025, -301.0 / 82, 2133.0 / 4100, 45.0 / 82, 45.0 / 164,
+         18.0 / 41},
+        {3.0 / 205, 0, 0, 0, 0, -6.0 / 41, -3.0 / 205, -3.0 / 41, 3.0 / 41, 6.0 / 41, 0},
+        {-1777.0 / 4100, 0, 0, -341.0 / 164, 4496.0 / 1025, -289.0 / 82, 2193.0 / 4100, 51.0 / 82, 33.0 / 164,
+         12.0 / 41, 0, 1.0}};
+    static constexpr double b7[13] = {41.0 / 840, 0, 0, 0, 0, 34.0 / 105, 9.0 / 35, 9.0 / 35, 9.0 / 280, 9.0 / 280,
+                                      41.0 / 840, 0, 0};
+    for (int i = 0; i < 13; ++i) {
+      xt = x;
+      for (int j = 0; j < i; ++j)
+        if (a[i][j] != 0.0) xt += (h * a[i][j]) * k[j];
+      f(t + c[i] * h, xt, k[i]);
+    }
+    x7 = x;
+    for (int i = 0; i < 13; ++i)
+      if (b7[i] != 0.0) x7 += (h * b7[i]) * k[i];
+    double sum = 0.0;
+    for (int i = 0; i < x.size(); ++i) {
+      const double e = h * (41.0 / 840) * (k[0](i) + k[10](i) - k[11](i) - k[12](i));
+      const double scale = ec.atol + ec.rtol * std::max(std::abs(x(i)), std::abs(x7(i)));
+      sum += (e / scale) * (e / scale);
+    }
+    const double en = std::sqrt(sum / static_cast<double>(x.size()));
+    const double factor = en == 0.0 ? ec.max_factor
+                                    : std::clamp(ec.safety * std::pow(en, -1.0 / (kOrder + 1)), ec.min_factor,
+                                                 ec.max_factor);
+    h_next = std::min(h * factor, ec.max_step_s);
+    if (!(en <= 1.0)) return false;
+    x = x7;
+    return true;
+  }
+};
+
 // Advances (t, x) to t_end with the adaptive stepper; the last step is
 // shortened to land on t_end exactly. `project` is applied after every
 // accepted step (attitude renormalisation). h carries the step proposal.
-template <class X, class F, class P>
-void advance_adaptive(DormandPrince54Stepper<X>& st, F& f, P& project, double& t, X& x, double t_end,
+template <class Stepper, class X, class F, class P>
+void advance_adaptive(Stepper& st, F& f, P& project, double& t, X& x, double t_end,
                       const ErrorControl& ec, double& h) {
   while (t < t_end) {
     const double remaining = t_end - t;

@@ -1,9 +1,18 @@
 #include "core/scenario/run.hpp"
 
+#include "core/scenario/aircraft_flight.hpp"
+#include "core/scenario/orbital_flight.hpp"
+#include "core/scenario/rocket_flight.hpp"
+
 namespace sixdof {
 
-RunResult run_scenario(const Scenario& scenario, const RunSettings& settings, const std::filesystem::path& data_dir) {
+RunResult run_scenario(const Scenario& scenario, const RunSettings& requested, const std::filesystem::path& data_dir) {
+  RunSettings settings = requested;
+  if (settings.step_from_scenario) settings.step_s = scenario.default_step_s;
   // One branch per kind of flight; the sphere and brick cases are the default.
+  if (scenario.aircraft) return simulate_aircraft(scenario, settings, data_dir);
+  if (scenario.orbital) return simulate_orbital(scenario, settings, data_dir);
+  if (scenario.rocket) return simulate_rocket(scenario, settings, data_dir);
   const Vehicle vehicle = load_vehicle(scenario, data_dir);
   return simulate(scenario, vehicle, settings);
 }

@@ -13,7 +13,9 @@
 //   void record(TimeHistory& h, double t, const State& x);
 #pragma once
 #include <cmath>
+#include <algorithm>
 #include <limits>
+#include <vector>
 #include <sstream>
 #include <stdexcept>
 
@@ -33,27 +35,54 @@ struct LoopSettings {
   IntegratorKind integrator = IntegratorKind::Rk4;
   double step_s = 0.005;
   ErrorControl error_control;
+  // Recording lag: each record at t carries the state of N fixed steps
+  // earlier (how a tool that logs before it propagates looks). Fixed-step
+  // integrators only.
+  int recording_lag_steps = 0;
 };
 
 namespace detail {
 
-template <class Flight, class Stepper>
-void fixed_advance(Stepper& st, Flight& f, double& t, typename Flight::State& x, double t_end, double h) {
+template <class Flight, class Stepper, class OnStep>
+void fixed_advance(Stepper& st, Flight& f, double& t, typename Flight::State& x, double t_end, double h,
+                   OnStep& on_step) {
   // Whole steps of h, then one shorter step to land on t_end exactly.
   const long n = static_cast<long>(std::floor((t_end - t) / h * (1.0 + 1e-12)));
   const double t0 = t;
   for (long k = 0; k < n; ++k) {
     st.step(f, t0 + k * h, x, h);
     f.project(x);
+    on_step(t0 + (k + 1) * h, x);
   }
   t = t0 + n * h;
   const double rest = t_end - t;
   if (rest > 1e-12 * h) {
     st.step(f, t, x, rest);
     f.project(x);
+    on_step(t_end, x);
   }
   t = t_end;
 }
+
+// The last N+1 states at step resolution, allocated once before the loop.
+template <class State>
+struct LagBuffer {
+  std::vector<State> x;
+  std::vector<double> t;
+  std::size_t next = 0, count = 0;
+  explicit LagBuffer(int lag_steps) : x(static_cast<std::size_t>(lag_steps) + 1), t(x.size()) {}
+  void push(double ti, const State& xi) {
+    x[next] = xi;
+    t[next] = ti;
+    next = (next + 1) % x.size();
+    count = std::min(count + 1, x.size());
+  }
+  // The state `lag` pushes before the newest, or the oldest kept (the initial state early on).
+  std::size_t index(std::size_t lag) const {
+    const std::size_t back = std::min(lag, count - 1);
+    return (next + x.size() - 1 - back) % x.size();
+  }
+};
 
 }  // namespace detail
 
@@ -66,7 +95,9 @@ RunResult run_flight(Flight& flight, double duration_s, double record_interval_s
   RunResult result;
   result.history = std::move(history);
   const long records = std::lround(duration_s / record_interval_s);
-  const bool adaptive = settings.integrator == IntegratorKind::DormandPrince54;
+  const bool adaptive = is_adaptive(settings.integrator);
+  if (settings.recording_lag_steps < 0 || (adaptive && settings.recording_lag_steps > 0))
+    throw std::invalid_argument("a recording lag needs a fixed-step integrator and a non-negative frame count");
   if (!adaptive) {
     const double per_record = record_interval_s / settings.step_s;
     if (std::abs(per_record - std::round(per_record)) > 1e-9 * per_record || per_record < 0.5) {
@@ -77,19 +108,43 @@ RunResult run_flight(Flight& flight, double duration_s, double record_interval_s
   }
   EulerStepper<State> euler;
   Rk2HeunStepper<State> rk2;
+  Rk3Stepper<State> rk3;
   Rk4Stepper<State> rk4;
+  AdamsBashforthMoulton4Stepper<State> abm4;
   DormandPrince54Stepper<State> dp54;
+  Fehlberg78Stepper<State> rkf78;
   double h_adaptive = settings.step_s;
   auto project = [&flight](State& s) { flight.project(s); };
+  detail::LagBuffer<State> lag(settings.recording_lag_steps);
+  auto on_step = [&lag, &settings](double ts, const State& xs) {
+    if (settings.recording_lag_steps > 0) lag.push(ts, xs);
+  };
+  auto record = [&](double t_rec, const State& x_now) {
+    if (settings.recording_lag_steps == 0) {
+      flight.record(result.history, t_rec, x_now);
+      return;
+    }
+    // The lagged state is observed at its own time (Earth angle, commands) and stamped t_rec.
+    const std::size_t k = lag.index(static_cast<std::size_t>(settings.recording_lag_steps));
+    flight.record(result.history, lag.t[k], lag.x[k]);
+    result.history.time_s.back() = t_rec;
+  };
 
   // Advance (t, x) to t_end, which never lies beyond the next event.
   auto advance = [&](double& t, State& x, double t_end) {
     switch (settings.integrator) {
-      case IntegratorKind::Euler: detail::fixed_advance(euler, flight, t, x, t_end, settings.step_s); break;
-      case IntegratorKind::Rk2Heun: detail::fixed_advance(rk2, flight, t, x, t_end, settings.step_s); break;
-      case IntegratorKind::Rk4: detail::fixed_advance(rk4, flight, t, x, t_end, settings.step_s); break;
+      case IntegratorKind::Euler: detail::fixed_advance(euler, flight, t, x, t_end, settings.step_s, on_step); break;
+      case IntegratorKind::Rk2Heun: detail::fixed_advance(rk2, flight, t, x, t_end, settings.step_s, on_step); break;
+      case IntegratorKind::Rk3: detail::fixed_advance(rk3, flight, t, x, t_end, settings.step_s, on_step); break;
+      case IntegratorKind::Rk4: detail::fixed_advance(rk4, flight, t, x, t_end, settings.step_s, on_step); break;
+      case IntegratorKind::AdamsBashforthMoulton4:
+        detail::fixed_advance(abm4, flight, t, x, t_end, settings.step_s, on_step);
+        break;
       case IntegratorKind::DormandPrince54:
         advance_adaptive(dp54, flight, project, t, x, t_end, settings.error_control, h_adaptive);
+        break;
+      case IntegratorKind::Fehlberg78:
+        advance_adaptive(rkf78, flight, project, t, x, t_end, settings.error_control, h_adaptive);
         break;
     }
   };
@@ -98,7 +153,8 @@ RunResult run_flight(Flight& flight, double duration_s, double record_interval_s
   double t = 0.0;
   try {
     flight.apply_event(0.0, x);
-    flight.record(result.history, 0.0, x);
+    lag.push(0.0, x);
+    record(0.0, x);
     for (long i = 0; i < records; ++i) {
       // Record times from the integer count, never accumulated.
       const double t_rec = (i + 1) * record_interval_s;
@@ -106,11 +162,14 @@ RunResult run_flight(Flight& flight, double duration_s, double record_interval_s
         const double t_event = flight.next_event_after(t);
         const double t_end = t_event < t_rec ? t_event : t_rec;
         advance(t, x, t_end);
-        if (t_end == t_event) flight.apply_event(t, x);
+        if (t_end == t_event) {
+          flight.apply_event(t, x);
+          abm4.reset();  // a discontinuity invalidates the multistep history
+        }
         if (!x.allFinite()) throw std::runtime_error("state became non-finite");
       }
       t = t_rec;
-      flight.record(result.history, t_rec, x);
+      record(t_rec, x);
     }
     result.status = "ok";
   } catch (const std::exception& e) {

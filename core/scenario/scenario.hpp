@@ -3,6 +3,7 @@
 // from the file are converted at that edge.
 #pragma once
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -12,8 +13,12 @@
 #include "core/earth/ellipsoid.hpp"
 #include "core/gravitation/gravitation.hpp"
 #include "core/math/rotations.hpp"
+#include "core/scenario/orbital_definition.hpp"
 
 namespace sixdof {
+
+struct AircraftDefinition;  // core/scenario/aircraft_definition.hpp (F-16 cases)
+struct RocketDefinition;    // core/scenario/rocket_definition.hpp (case 17)
 
 enum class BodyRateReference { Inertial, Earth };
 
@@ -36,6 +41,7 @@ struct Scenario {
   std::optional<std::string> nesc_folder;  // reference-data folder under <data>/atmospheric/
   double duration_s = 0.0;
   double record_interval_s = 0.1;
+  double default_step_s = 0.005;        // the case's integration step, used when a run does not choose one
   std::filesystem::path file;           // the scenario file it came from
   std::string source_text;              // its full text (stored with every result)
 
@@ -45,8 +51,15 @@ struct Scenario {
   WindModel wind;
   std::string aero_model;               // DAVE-ML path relative to <data>/models/
   std::string inertia_model;
-  std::vector<std::pair<std::string, double>> aero_overrides;  // varID = value
+  std::vector<std::pair<std::string, double>> aero_overrides;     // varID = value
+  std::vector<std::pair<std::string, double>> inertia_overrides;  // varID = value (e.g. dispersed XMASS)
   InitialConditions initial;
+  // Set for the aircraft cases (a [trim] section): models, trim, control law, events.
+  std::shared_ptr<const AircraftDefinition> aircraft;
+  // Set for the orbital cases (category "orbital"): core/scenario/orbital_definition.hpp.
+  std::shared_ptr<const OrbitalDefinition> orbital;
+  // Set for the two-stage rocket (a [propulsion] section): propulsion model and staging.
+  std::shared_ptr<const RocketDefinition> rocket;
 };
 
 }  // namespace sixdof

@@ -8,21 +8,20 @@ namespace sixdof {
 
 Vehicle load_vehicle(const Scenario& s, const std::filesystem::path& data_dir) {
   const std::filesystem::path models = data_dir / "models";
-  return Vehicle{load_mass_properties(models / s.inertia_model),
+  return Vehicle{load_mass_properties(models / s.inertia_model, s.inertia_overrides),
                  CoefficientAero::load(models / s.aero_model, s.aero_overrides)};
 }
 
 AtmosphericFlight::AtmosphericFlight(const Scenario& scenario, const Vehicle& vehicle, const RunSettings& settings)
     : scenario_(scenario), vehicle_(vehicle), atmosphere_(settings.atmosphere) {
-  gravity_.model = scenario.gravitation;
-  gravity_.direction = settings.gravity_direction;
+  gravity_ = gravity_field(scenario, settings);
   inertia_inv_B_ = vehicle.mass.inertia_B_kg_m2.inverse();
   aero_ws_ = vehicle.aero.make_workspace();
 }
 
-State13 AtmosphericFlight::initial_state() const {
-  const EarthModel& earth = scenario_.earth;
-  const InitialConditions& ic = scenario_.initial;
+State13 AtmosphericFlight::initial_state() const { return initial_state_from(scenario_.earth, scenario_.initial); }
+
+State13 initial_state_from(const EarthModel& earth, const InitialConditions& ic) {
   // ECI and ECEF coincide at t = 0 (Earth rotation angle 0, CASES.md §0 r15).
   const Vector3 r_E = ecef_from_geodetic(earth, ic.position);
   const Matrix3 R_NE = dcm_ned_from_ecef(ic.position.lat_rad, ic.position.lon_rad);
@@ -34,8 +33,20 @@ State13 AtmosphericFlight::initial_state() const {
   return pack_state(r_E, v_I, q_IB.normalized(), w_IB_B);
 }
 
-void AtmosphericFlight::evaluate(double t, const State13& x, Observation& o) {
-  const EarthModel& earth = scenario_.earth;
+GravityField gravity_field(const Scenario& scenario, const RunSettings& settings) {
+  GravityField g;
+  g.model = scenario.gravitation;
+  g.direction = settings.gravity_direction;
+  g.mu_m3_s2 = scenario.earth.mu_m3_s2;
+  g.j2 = scenario.earth.j2;
+  // J2's reference radius is the equatorial radius of the WGS-84 ellipsoid
+  // (for the round Earths J2 is not used by any case).
+  g.r_ref_m = scenario.earth.f > 0.0 ? scenario.earth.a_m : g.r_ref_m;
+  return g;
+}
+
+void observe_environment(const EarthModel& earth, const GravityField& gravity, const Atmosphere& atmosphere,
+                         const WindModel& wind, double t, const State13& x, Observation& o) {
   const Vector3 omega_IE = earth.omega_IE_E();  // same components in I and E (common z axis)
   o.t_s = t;
   o.r_EB_I = StateView::r_EB_I(x);
@@ -50,10 +61,11 @@ void AtmosphericFlight::evaluate(double t, const State13& x, Observation& o) {
   // uses the normalised one so that R_BI stays orthonormal (otherwise forces
   // turn by ~|q|-1, about 1e-6 at the default step).
   const Matrix3 R_BI = StateView::q_IB(x).normalized().toRotationMatrix().transpose();
+  o.R_BI = R_BI;
   o.R_BN = R_BI * R_EI.transpose() * R_NE.transpose();
 
-  o.air_state = atmosphere_.at(o.position.h_m);
-  const Vector3 v_air_N = o.v_EB_N - scenario_.wind.velocity_N(o.position.h_m);
+  o.air_state = atmosphere.at(o.position.h_m);
+  const Vector3 v_air_N = o.v_EB_N - wind.velocity_N(o.position.h_m);
   AirData& air = o.air;
   air.v_air_B_m_s = o.R_BN * v_air_N;
   air.tas_m_s = air.v_air_B_m_s.norm();
@@ -63,12 +75,15 @@ void AtmosphericFlight::evaluate(double t, const State13& x, Observation& o) {
   air.qbar_Pa = 0.5 * o.air_state.density_kg_m3 * air.tas_m_s * air.tas_m_s;
   // The air mass turns with the Earth: body rate relative to it is w_EB.
   air.w_air_B_rad_s = o.w_IB_B - R_BI * omega_IE;
+  o.g_I = R_EI.transpose() * gravity.acceleration_E(o.r_EB_E);
+}
 
-  o.aero_Mrc = vehicle_.aero.loads(air, aero_ws_);
+void AtmosphericFlight::evaluate(double t, const State13& x, Observation& o) {
+  observe_environment(scenario_.earth, gravity_, atmosphere_, scenario_.wind, t, x, o);
+  o.aero_Mrc = vehicle_.aero.loads(o.air, aero_ws_);
   // M_cm = M_mrc + r_(cm->mrc) x F = M_mrc - r_(mrc->cm) x F
   o.aero_moment_Cm_B_Nm = o.aero_Mrc.moment_Mrc_B_Nm - vehicle_.mass.r_MrcToCm_B_m.cross(o.aero_Mrc.force_B_N);
-  o.g_I = R_EI.transpose() * gravity_.acceleration_E(o.r_EB_E);
-  o.a_EB_I = o.g_I + R_BI.transpose() * o.aero_Mrc.force_B_N / vehicle_.mass.mass_kg;
+  o.a_EB_I = o.g_I + o.R_BI.transpose() * o.aero_Mrc.force_B_N / vehicle_.mass.mass_kg;
 }
 
 void AtmosphericFlight::operator()(double t, const State13& x, State13& dxdt) {

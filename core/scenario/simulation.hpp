@@ -14,6 +14,7 @@
 #include "core/recording/time_history.hpp"
 #include "core/scenario/run_loop.hpp"
 #include "core/scenario/scenario.hpp"
+#include "core/trim/trim_definition.hpp"
 #include "core/vehicle/coefficient_aero.hpp"
 #include "core/vehicle/mass_properties.hpp"
 
@@ -21,8 +22,14 @@ namespace sixdof {
 
 // The implementation choices a run makes that the scenario does not fix.
 struct RunSettings : LoopSettings {
+  // true (the default, also of the CLI and of specs without a step list):
+  // run_scenario uses the case's own step, Scenario::default_step_s
+  // (5 ms atmospheric, 1 s orbital); false: step_s as set.
+  bool step_from_scenario = true;
   Atmosphere atmosphere = Atmosphere::equations();
   GravityDirection gravity_direction = GravityDirection::FullVector;
+  // How an aircraft case's trim defines "straight and level" (core/trim/).
+  TrimDefinition trim_definition = TrimDefinition::HoldLocalLevel;
 };
 
 struct Vehicle {
@@ -39,6 +46,7 @@ struct Observation {
   Vector3 r_EB_I, v_EB_I, r_EB_E, v_EB_N;  // v_EB_N: velocity relative to the Earth, local NED
   Geodetic position;
   Matrix3 R_BN;
+  Matrix3 R_BI;                             // inertial -> body
   Vector3 w_IB_B;
   Vector3 g_I;                              // gravitation (no centrifugal term)
   AtmosphereState air_state{};
@@ -47,6 +55,21 @@ struct Observation {
   Vector3 aero_moment_Cm_B_Nm;              // transferred to the centre of mass
   Vector3 a_EB_I;                           // total inertial acceleration of the CM
 };
+
+// The gravitation model a scenario and run settings select, with the
+// constants of the scenario's Earth model. Every flight model builds it here.
+GravityField gravity_field(const Scenario& scenario, const RunSettings& settings);
+
+// Everything in o that the environment fixes at (t, x): positions and
+// velocities in I, E and N, geodetic position, attitude, gravitation g_I, the
+// atmosphere and the air data (wind; body rate relative to the air mass).
+// The vehicle's loads and a_EB_I are left to the caller. Shared by every
+// atmospheric flight model so the formulas exist once.
+void observe_environment(const EarthModel& earth, const GravityField& gravity, const Atmosphere& atmosphere,
+                         const WindModel& wind, double t, const State13& x, Observation& o);
+
+// The rigid-body state at t = 0 from geodetic initial conditions (ECI = ECEF at t = 0).
+State13 initial_state_from(const EarthModel& earth, const InitialConditions& ic);
 
 // The sphere and brick cases (1-10): rigid body, coefficient aerodynamics.
 // A Flight for run_flight (run_loop.hpp).

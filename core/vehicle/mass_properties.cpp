@@ -12,8 +12,11 @@ Matrix3 inertia_tensor(double ixx, double iyy, double izz, double ixy, double iy
   return J;
 }
 
-MassProperties load_mass_properties(const std::filesystem::path& file) {
-  const daveml::Model model = daveml::Model::load(file);
+MassProperties load_mass_properties(const std::filesystem::path& file,
+                                    const std::vector<std::pair<std::string, double>>& inputs) {
+  daveml::LoadOptions options;
+  options.overrides = inputs;
+  const daveml::Model model = daveml::Model::load(file, options);
   std::vector<double> ws = model.make_workspace();
   model.evaluate(ws);
   auto si = [&](const char* id) {

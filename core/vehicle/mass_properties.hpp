@@ -2,6 +2,9 @@
 // (XMASS, XIXX..XIZZ, XIXY/XIYZ/XIZX, DXCG/DYCG/DZCG).
 #pragma once
 #include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "core/math/types.hpp"
 
@@ -18,6 +21,9 @@ struct MassProperties {
 Matrix3 inertia_tensor(double ixx, double iyy, double izz, double ixy, double iyz, double izx);
 
 // Reads the inertia DAVE-ML file; every quantity it does not define is an error.
-MassProperties load_mass_properties(const std::filesystem::path& inertia_dml);
+// inputs: values for the model's inputs (e.g. {"vrsPositionOfCM", 25.0} of the
+// F-16), in the model's units, as daveml::LoadOptions::overrides.
+MassProperties load_mass_properties(const std::filesystem::path& inertia_dml,
+                                    const std::vector<std::pair<std::string, double>>& inputs = {});
 
 }  // namespace sixdof

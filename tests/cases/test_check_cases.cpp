@@ -36,11 +36,18 @@ TEST_P(CheckCase, RunsAndIsInsideTheFamily) {
   ASSERT_TRUE(run.ok) << run.status;
   ASSERT_EQ(run.history.rows(), static_cast<std::size_t>(std::lround(s.duration_s / s.record_interval_s)) + 1);
 
-  ASSERT_TRUE(s.nesc_folder.has_value());
+  // No NESC time histories exist for the orbital cases (no nesc_folder): running to
+  // the end and recording every sample is what can be checked here; their physics
+  // is verified independently in tests/orbital/.
+  if (!s.nesc_folder) GTEST_SKIP() << s.id << ": no reference data; the run itself is checked above";
   const auto sims = reference::load_reference_sims(SIXDOF_TEST_DATA_DIR, *s.nesc_folder);
   const reference::CaseComparison cmp = reference::compare_case(s.id, run.history, sims);
   if (!cmp.has_reference) GTEST_SKIP() << s.id << ": reference data withheld; the run itself is checked above";
-  EXPECT_GT(cmp.count(reference::SignalComparison::Verdict::Inside), 0u);
+  // With a single complete SIM (case 17: only SIM 06) no signal has a family
+  // (docs/comparison.md): the rule gives no verdict, and neither does this test.
+  using V = reference::SignalComparison::Verdict;
+  if (cmp.count(V::Inside) + cmp.count(V::Outside) == 0)
+    GTEST_SKIP() << s.id << ": one complete SIM only, no family to be inside; see docs/case17.md";
   for (const auto& sig : cmp.signals) {
     EXPECT_NE(sig.verdict, reference::SignalComparison::Verdict::Outside)
         << s.id << " " << sig.signal << ": nearest SIM " << sig.nearest_sim << " deviates " << sig.nearest_dev

@@ -36,7 +36,7 @@ TEST(Us1976, SeaLevelValues) {
 }
 
 TEST(Us1976, RangeIsEnforced) {
-  EXPECT_THROW(us1976::equations(86001.0), AtmosphereRangeError);
+  EXPECT_THROW(us1976::equations(1000001.0), AtmosphereRangeError);  // top of the standard: 1000 km (issue 5)
   EXPECT_THROW(us1976::equations(-5001.0), AtmosphereRangeError);
   EXPECT_THROW(us1976::equations(std::nan("")), AtmosphereRangeError);
 }

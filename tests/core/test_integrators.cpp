@@ -50,9 +50,36 @@ double dp54_error(int n) {
 
 TEST(Integrators, ObservedOrderEuler) { EXPECT_NEAR(observed_order<EulerStepper<X2>>(2000), 1.0, 0.2); }
 TEST(Integrators, ObservedOrderRk2) { EXPECT_NEAR(observed_order<Rk2HeunStepper<X2>>(400), 2.0, 0.2); }
+TEST(Integrators, ObservedOrderRk3) { EXPECT_NEAR(observed_order<Rk3Stepper<X2>>(100), 3.0, 0.2); }
+TEST(Integrators, ObservedOrderAbm4) { EXPECT_NEAR(observed_order<AdamsBashforthMoulton4Stepper<X2>>(80), 4.0, 0.2); }
 TEST(Integrators, ObservedOrderRk4) { EXPECT_NEAR(observed_order<Rk4Stepper<X2>>(40), 4.0, 0.2); }
 TEST(Integrators, ObservedOrderDormandPrince54) {
   EXPECT_NEAR(std::log2(dp54_error(10) / dp54_error(20)), 5.0, 0.2);
+}
+
+TEST(Integrators, ObservedOrderFehlberg78) {
+  // The 7th-order solution is propagated. Over t = 10 with 32 and 64 steps the
+  // error (5e-9, 4e-11) is in the asymptotic range and far above round-off.
+  auto err = [](int n) {
+    Fehlberg78Stepper<X2> st;
+    Oscillator f;
+    ErrorControl accept_all;
+    accept_all.rtol = accept_all.atol = 1e30;
+    X2 x(1.0, 0.0);
+    const double h = 10.0 / n;
+    double h_next = h;
+    for (int k = 0; k < n; ++k) EXPECT_TRUE(st.try_step(f, k * h, x, h, accept_all, h_next));
+    return (x - X2(std::cos(10.0), -std::sin(10.0))).norm();
+  };
+  EXPECT_NEAR(std::log2(err(32) / err(64)), 7.0, 0.2);
+}
+
+TEST(Integrators, AbmCostsTwoEvaluationsPerStepAfterStart) {
+  AdamsBashforthMoulton4Stepper<X2> st;
+  Oscillator f;
+  X2 x(1.0, 0.0);
+  for (int k = 0; k < 103; ++k) st.step(f, k * 0.01, x, 0.01);
+  EXPECT_EQ(f.evaluations, 3 * 5 + 100 * 2);  // 3 RK4 starter steps (+1 history point each), then PECE
 }
 
 TEST(Integrators, AdaptiveMeetsToleranceAndLandsOnTarget) {
@@ -83,7 +110,8 @@ TEST(Integrators, AdaptiveFailsBelowMinimumStep) {
 }
 
 TEST(Integrators, NamesRoundTrip) {
-  for (auto k : {IntegratorKind::Euler, IntegratorKind::Rk2Heun, IntegratorKind::Rk4, IntegratorKind::DormandPrince54})
+  for (auto k : {IntegratorKind::Euler, IntegratorKind::Rk2Heun, IntegratorKind::Rk3, IntegratorKind::Rk4,
+                 IntegratorKind::AdamsBashforthMoulton4, IntegratorKind::DormandPrince54, IntegratorKind::Fehlberg78})
     EXPECT_EQ(integrator_from_name(integrator_name(k)), k);
   EXPECT_THROW(integrator_from_name("rk45"), std::invalid_argument);
 }

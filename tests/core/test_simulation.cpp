@@ -2,6 +2,7 @@
 // (built from SI constants, CASES.md §0), and a run that fails keeps what it recorded.
 #include <gtest/gtest.h>
 
+#include "core/atmosphere/us1976.hpp"
 #include "core/math/units.hpp"
 #include "core/scenario/run.hpp"
 #include "reference/catalog.hpp"
@@ -37,10 +38,11 @@ TEST(Simulation, InitialStateMatchesSim05FirstRow) {
 }
 
 TEST(Simulation, FailureKeepsWhatWasRecorded) {
-  // Case 9 thrown upward from 85 km leaves the 86 km atmosphere model: the run
-  // must stop with a status naming the cause and keep the samples before it.
+  // Case 9 thrown upward (1000 ft/s) from 50 m below the top of the US 1976
+  // model (1000 km) leaves it within 0.2 s: the run must stop with a status
+  // naming the cause and keep the samples before it.
   Scenario s = catalog().find("atmos-09");
-  s.initial.position.h_m = 85000.0;
+  s.initial.position.h_m = 999950.0;
   const RunResult r = run_scenario(s, RunSettings{}, SIXDOF_TEST_DATA_DIR);
   EXPECT_FALSE(r.ok);
   EXPECT_NE(r.status.find("outside the US 1976 model range"), std::string::npos) << r.status;

@@ -1,0 +1,77 @@
+// sixdof sweep / mc / export: batches of variants into one HDF5 store.
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "batch/batch_runner.hpp"
+#include "batch/batch_store.hpp"
+#include "cli/commands.hpp"
+#include "outputs/nesc_csv_writer.hpp"
+#include "reference/catalog.hpp"
+#include "reference/data_dir.hpp"
+
+namespace sixdof::cli {
+namespace fs = std::filesystem;
+
+namespace {
+fs::path catalog_dir(const CommonOptions& opt) {
+  if (opt.cases_dir) return *opt.cases_dir;
+  if (const char* env = std::getenv("SIXDOF_CASES"); env && *env) return env;
+  return SIXDOF_CASES_DIR;
+}
+}  // namespace
+
+int cmd_batch(const CommonOptions& opt, const BatchCommandOptions& b) {
+  const reference::Catalog catalog = reference::Catalog::load(catalog_dir(opt));
+  const fs::path data_dir = reference::resolve_data_dir(opt.data_dir, SIXDOF_DEFAULT_DATA_DIR);
+  sweeps::VariantSpec spec;
+  if (b.spec_file) {
+    spec = sweeps::read_variant_spec(*b.spec_file, catalog);
+  } else {
+    // The same choices from the command line; the text stored (and compared
+    // on --resume) is the option list itself.
+    if (b.cases.empty()) throw std::invalid_argument("give a spec file or --case");
+    spec.name = "command-line";
+    spec.cases = b.cases;
+    if (spec.cases.size() == 1 && spec.cases[0] == "all") {
+      spec.cases.clear();
+      for (const Scenario* s : catalog.runnable()) spec.cases.push_back(s->id);
+    }
+    if (!b.integrators.empty()) spec.integrators = b.integrators;
+    if (!b.steps_s.empty()) spec.steps_s = b.steps_s;
+    if (!b.atmospheres.empty()) spec.atmospheres = b.atmospheres;
+    if (!b.gravity_directions.empty()) spec.gravity_directions = b.gravity_directions;
+    if (!b.constants.empty()) spec.constants = b.constants;
+    if (!b.lags.empty()) spec.recording_lag_frames = b.lags;
+    std::ostringstream text;
+    text << "# sixdof " << b.command << " from command-line options\n" << b.option_text << "\n";
+    spec.source_text = text.str();
+    sweeps::validate(spec, catalog);
+  }
+  if (b.command == "mc" && spec.samples <= 0)
+    throw std::invalid_argument("mc: the spec has no [monte_carlo] section with samples > 0");
+  if (b.command == "sweep" && spec.samples > 0)
+    throw std::invalid_argument("sweep: the spec has a [monte_carlo] section; use 'sixdof mc'");
+  batch::BatchOptions options;
+  options.threads = b.threads;
+  options.quiet = opt.quiet;
+  options.resume = b.resume;
+  options.sample = b.sample;
+  options.sixdof_version = SIXDOF_VERSION;
+  options.git_revision = SIXDOF_GIT_REVISION;
+  const batch::BatchReport r = batch::run_batch(spec, catalog, data_dir, b.out, options);
+  std::cout << r.variants << " variants (" << r.ran << " run now), " << r.ok << " ok, " << r.failed << " failed, "
+            << r.wall_s << " s wall\n  store    " << r.store.string() << "\n  summary  " << r.summary_csv.string()
+            << "\n";
+  if (!r.stats_csv.empty()) std::cout << "  stats    " << r.stats_csv.string() << "\n";
+  return r.failed ? 1 : 0;
+}
+
+int cmd_export(const std::string& store, std::size_t variant, const std::string& out) {
+  const TimeHistory h = batch::read_variant_history(store, variant);
+  write_nesc_csv(out, h);
+  std::cout << "variant " << variant << " of " << store << ": " << h.rows() << " records -> " << out << "\n";
+  return 0;
+}
+
+}  // namespace sixdof::cli

@@ -1,0 +1,343 @@
+#include "sweeps/variant_spec.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <sstream>
+
+#include "core/math/units.hpp"
+#include "core/vehicle/daveml/model.hpp"
+#include "reference/catalog.hpp"
+#include "reference/scenario_reader.hpp"
+#include "sweeps/philox.hpp"
+#include "sweeps/variant_options.hpp"
+
+namespace sixdof::sweeps {
+namespace {
+
+using reference::ScenarioReader;
+
+std::vector<std::string> string_list(const ScenarioReader& r, const toml::table& t, const char* key,
+                                     const std::string& path, std::vector<std::string> dflt) {
+  const toml::node* n = t.get(key);
+  if (!n) return dflt;
+  const toml::array* a = n->as_array();
+  if (!a || a->empty()) r.fail(n, "'" + path + "' must be a non-empty array of strings");
+  std::vector<std::string> out;
+  for (const toml::node& e : *a) {
+    if (!e.is_string()) r.fail(&e, "'" + path + "' must contain strings");
+    out.push_back(e.as_string()->get());
+  }
+  return out;
+}
+
+std::vector<double> number_list(const ScenarioReader& r, const toml::table& t, const char* key,
+                                const std::string& path, std::vector<double> dflt) {
+  const toml::node* n = t.get(key);
+  if (!n) return dflt;
+  const toml::array* a = n->as_array();
+  if (!a || a->empty()) r.fail(n, "'" + path + "' must be a non-empty array of numbers");
+  std::vector<double> out;
+  for (const toml::node& e : *a) {
+    if (e.is_floating_point()) out.push_back(e.as_floating_point()->get());
+    else if (e.is_integer()) out.push_back(static_cast<double>(e.as_integer()->get()));
+    else r.fail(&e, "'" + path + "' must contain numbers");
+  }
+  return out;
+}
+
+// Scale of the workbook's foot: 3.28084 ft/m against the exact 1/0.3048.
+constexpr double kSpreadsheetLengthScale = 3.28084 * units::kFtToM;
+constexpr double kSpreadsheetOmega_rad_s = 0.004178073 * units::kDegToRad;
+
+// Nominal values of DAVE-ML constants, read once per (file, varID).
+double model_constant(const std::filesystem::path& file, const std::string& var_id) {
+  static std::mutex mutex;
+  static std::map<std::pair<std::string, std::string>, double> cache;
+  std::lock_guard<std::mutex> lock(mutex);
+  const auto key = std::make_pair(file.string(), var_id);
+  if (auto it = cache.find(key); it != cache.end()) return it->second;
+  const daveml::Model m = daveml::Model::load(file);
+  const std::vector<double> ws = m.make_workspace();
+  const double v = ws[static_cast<std::size_t>(m.require(var_id))];
+  cache.emplace(key, v);
+  return v;
+}
+
+double& ic_component(InitialConditions& ic, const std::string& p, double& unit_to_si) {
+  using units::kDegToRad;
+  using units::kFtToM;
+  struct Entry {
+    const char* name;
+    double InitialConditions::*scalar;
+    Vector3 InitialConditions::*vec;
+    int k;
+    double scale;
+  };
+  static const Entry kEntries[] = {
+      {"initial.altitude_msl_ft", nullptr, nullptr, 0, kFtToM},
+      {"initial.latitude_deg", nullptr, nullptr, 1, kDegToRad},
+      {"initial.longitude_deg", nullptr, nullptr, 2, kDegToRad},
+      {"initial.velocity_ned_ft_s.N", nullptr, &InitialConditions::v_EB_N_m_s, 0, kFtToM},
+      {"initial.velocity_ned_ft_s.E", nullptr, &InitialConditions::v_EB_N_m_s, 1, kFtToM},
+      {"initial.velocity_ned_ft_s.D", nullptr, &InitialConditions::v_EB_N_m_s, 2, kFtToM},
+      {"initial.body_rate_deg_s.p", nullptr, &InitialConditions::w_B_rad_s, 0, kDegToRad},
+      {"initial.body_rate_deg_s.q", nullptr, &InitialConditions::w_B_rad_s, 1, kDegToRad},
+      {"initial.body_rate_deg_s.r", nullptr, &InitialConditions::w_B_rad_s, 2, kDegToRad},
+  };
+  for (const Entry& e : kEntries) {
+    if (p != e.name) continue;
+    unit_to_si = e.scale;
+    if (e.vec) return (ic.*e.vec)[e.k];
+    if (e.k == 0) return ic.position.h_m;
+    return e.k == 1 ? ic.position.lat_rad : ic.position.lon_rad;
+  }
+  unit_to_si = kDegToRad;
+  if (p == "initial.euler_deg.roll") return ic.attitude_BN.roll_rad;
+  if (p == "initial.euler_deg.pitch") return ic.attitude_BN.pitch_rad;
+  if (p == "initial.euler_deg.yaw") return ic.attitude_BN.yaw_rad;
+  throw SpecError("unknown dispersion parameter '" + p + "'");
+}
+
+bool is_model_parameter(const std::string& p) { return p.rfind("aero.", 0) == 0 || p.rfind("inertia.", 0) == 0; }
+
+void check_parameter(const std::string& p) {
+  if (is_model_parameter(p)) {
+    if (p.find('.') + 1 >= p.size()) throw SpecError("dispersion parameter '" + p + "' needs a varID after the dot");
+    return;
+  }
+  InitialConditions ic;
+  double unit = 0.0;
+  ic_component(ic, p, unit);  // throws for an unknown name
+}
+
+}  // namespace
+
+ConstantsSet parse_constants_set(const std::string& text) {
+  if (text == "si") return ConstantsSet::Si;
+  if (text == "spreadsheet") return ConstantsSet::Spreadsheet;
+  throw SpecError("constants set '" + text + "': expected 'si' or 'spreadsheet'");
+}
+
+std::string constants_set_name(ConstantsSet c) { return c == ConstantsSet::Si ? "si" : "spreadsheet"; }
+
+void apply_constants_set(Scenario& s, ConstantsSet set) {
+  if (set == ConstantsSet::Si) return;
+  // A tool working in feet with the workbook's constants has an Earth whose
+  // size, in metres, is larger by 3.28084 * 0.3048; GM scales with length^3.
+  s.earth.a_m *= kSpreadsheetLengthScale;
+  s.earth.mu_m3_s2 *= kSpreadsheetLengthScale * kSpreadsheetLengthScale * kSpreadsheetLengthScale;
+  if (s.earth.omega_rad_s != 0.0) s.earth.omega_rad_s = kSpreadsheetOmega_rad_s;
+}
+
+void validate(const VariantSpec& spec, const reference::Catalog& catalog) {
+  if (spec.cases.empty()) throw SpecError("the spec names no case");
+  for (const std::string& id : spec.cases) {
+    const Scenario& s = catalog.find(id);
+    if (!s.runnable) throw SpecError("case " + id + " is not runnable yet: " + s.not_runnable_reason);
+  }
+  for (const std::string& i : spec.integrators) integrator_from_name(i);
+  for (double h : spec.steps_s)
+    if (!(h >= 0.0)) throw SpecError("step sizes must be positive (or 0 for the case's own step)");
+  for (const std::string& a : spec.atmospheres) parse_atmosphere_form(a);
+  for (const std::string& g : spec.gravity_directions) parse_gravity_direction(g);
+  for (const std::string& c : spec.constants) parse_constants_set(c);
+  for (int lag : spec.recording_lag_frames)
+    if (lag < 0) throw SpecError("recording_lag_frames must be >= 0");
+  if (spec.samples < 0) throw SpecError("monte_carlo.samples must be >= 0");
+  if (spec.samples > 0 && spec.dispersions.empty()) throw SpecError("monte_carlo.samples > 0 but no dispersion");
+  for (const Dispersion& d : spec.dispersions) {
+    check_parameter(d.parameter);
+    if (d.kind != Dispersion::Kind::Uniform && !(d.sigma > 0.0))
+      throw SpecError("dispersion of " + d.parameter + ": sigma must be positive");
+    if (d.kind == Dispersion::Kind::Uniform && !(d.high > d.low))
+      throw SpecError("dispersion of " + d.parameter + ": high must exceed low");
+    if (d.kind == Dispersion::Kind::TruncatedNormal && !(d.limit_sigma > 0.0))
+      throw SpecError("dispersion of " + d.parameter + ": limit_sigma must be positive");
+  }
+}
+
+VariantSpec read_variant_spec(const std::filesystem::path& file, const reference::Catalog& catalog) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw SpecError(file.string() + ": cannot open variant spec");
+  std::stringstream buf;
+  buf << in.rdbuf();
+  VariantSpec spec;
+  spec.source_text = buf.str();
+  toml::table root;
+  try {
+    root = toml::parse(spec.source_text, file.string());
+  } catch (const toml::parse_error& e) {
+    std::ostringstream m;
+    m << file.string() << ":" << e.source().begin.line << ": not valid TOML: " << e.description();
+    throw SpecError(m.str());
+  }
+  const ScenarioReader r(file, root);
+  try {
+    r.only_keys(root, {"name", "cases", "grid", "error_control", "monte_carlo"}, "");
+    spec.name = root.get("name") ? r.string(root, "name", "name") : file.stem().string();
+    const toml::node* cases = root.get("cases");
+    if (!cases) r.fail(&root, "missing key 'cases' (a list of case ids, or \"all\")");
+    if (cases->is_string() && cases->as_string()->get() == "all") {
+      for (const Scenario* s : catalog.runnable()) spec.cases.push_back(s->id);
+    } else {
+      spec.cases = string_list(r, root, "cases", "cases", {});
+    }
+    if (const toml::node* g = root.get("grid")) {
+      if (!g->is_table()) r.fail(g, "[grid] must be a table");
+      const toml::table& grid = *g->as_table();
+      r.only_keys(grid, {"integrator", "step_s", "atmosphere", "gravity_direction", "constants", "recording_lag_frames"},
+                  "grid");
+      spec.integrators = string_list(r, grid, "integrator", "grid.integrator", spec.integrators);
+      spec.steps_s = number_list(r, grid, "step_s", "grid.step_s", spec.steps_s);
+      spec.atmospheres = string_list(r, grid, "atmosphere", "grid.atmosphere", spec.atmospheres);
+      spec.gravity_directions = string_list(r, grid, "gravity_direction", "grid.gravity_direction", spec.gravity_directions);
+      spec.constants = string_list(r, grid, "constants", "grid.constants", spec.constants);
+      spec.recording_lag_frames.clear();
+      for (double v : number_list(r, grid, "recording_lag_frames", "grid.recording_lag_frames", {0.0}))
+        spec.recording_lag_frames.push_back(static_cast<int>(v));
+    }
+    if (const toml::node* e = root.get("error_control")) {
+      const toml::table& ec = *e->as_table();
+      r.only_keys(ec, {"rtol", "atol", "min_step_s", "max_step_s"}, "error_control");
+      if (ec.get("rtol")) spec.error_control.rtol = r.number(ec, "rtol", "error_control.rtol");
+      if (ec.get("atol")) spec.error_control.atol = r.number(ec, "atol", "error_control.atol");
+      if (ec.get("min_step_s")) spec.error_control.min_step_s = r.number(ec, "min_step_s", "error_control.min_step_s");
+      if (ec.get("max_step_s")) spec.error_control.max_step_s = r.number(ec, "max_step_s", "error_control.max_step_s");
+    }
+    if (const toml::node* m = root.get("monte_carlo")) {
+      const toml::table& mc = *m->as_table();
+      r.only_keys(mc, {"samples", "seed", "dispersion"}, "monte_carlo");
+      spec.samples = static_cast<long>(r.number(mc, "samples", "monte_carlo.samples"));
+      spec.seed = static_cast<std::uint64_t>(r.number(mc, "seed", "monte_carlo.seed"));
+      const toml::node* dn = mc.get("dispersion");
+      if (!dn || !dn->is_array_of_tables()) r.fail(m, "[[monte_carlo.dispersion]] entries are required");
+      for (const toml::node& dnode : *dn->as_array()) {
+        const toml::table& d = *dnode.as_table();
+        Dispersion disp;
+        disp.parameter = r.string(d, "parameter", "monte_carlo.dispersion.parameter");
+        const std::string kind = r.string(d, "distribution", "monte_carlo.dispersion.distribution");
+        if (kind == "normal") {
+          r.only_keys(d, {"parameter", "distribution", "sigma"}, "monte_carlo.dispersion");
+          disp.kind = Dispersion::Kind::Normal;
+          disp.sigma = r.number(d, "sigma", "monte_carlo.dispersion.sigma");
+        } else if (kind == "uniform") {
+          r.only_keys(d, {"parameter", "distribution", "low", "high"}, "monte_carlo.dispersion");
+          disp.kind = Dispersion::Kind::Uniform;
+          disp.low = r.number(d, "low", "monte_carlo.dispersion.low");
+          disp.high = r.number(d, "high", "monte_carlo.dispersion.high");
+        } else if (kind == "truncated-normal") {
+          r.only_keys(d, {"parameter", "distribution", "sigma", "limit_sigma"}, "monte_carlo.dispersion");
+          disp.kind = Dispersion::Kind::TruncatedNormal;
+          disp.sigma = r.number(d, "sigma", "monte_carlo.dispersion.sigma");
+          disp.limit_sigma = r.number(d, "limit_sigma", "monte_carlo.dispersion.limit_sigma");
+        } else {
+          r.fail(d.get("distribution"), "distribution '" + kind + "': expected normal, uniform or truncated-normal");
+        }
+        spec.dispersions.push_back(disp);
+      }
+    }
+    validate(spec, catalog);
+  } catch (const reference::ScenarioError& e) {
+    const std::string what = e.what();
+    if (what.rfind(file.string(), 0) == 0) throw SpecError(what);
+    throw SpecError(file.string() + ": " + what);
+  } catch (const SpecError& e) {
+    const std::string what = e.what();
+    if (what.rfind(file.string(), 0) == 0) throw;
+    throw SpecError(file.string() + ": " + what);
+  } catch (const std::invalid_argument& e) {
+    throw SpecError(file.string() + ": " + e.what());
+  }
+  return spec;
+}
+
+std::vector<Variant> expand(const VariantSpec& spec) {
+  std::vector<Variant> out;
+  const long samples = spec.samples > 0 ? spec.samples : 0;
+  for (const std::string& c : spec.cases)
+    for (const std::string& i : spec.integrators)
+      for (double h : spec.steps_s)
+        for (const std::string& a : spec.atmospheres)
+          for (const std::string& g : spec.gravity_directions)
+            for (const std::string& k : spec.constants)
+              for (int lag : spec.recording_lag_frames)
+                for (long smp = samples > 0 ? 0 : -1; smp < std::max(samples, 0L); ++smp) {
+                  Variant v;
+                  v.index = out.size();
+                  v.case_id = c;
+                  v.integrator = i;
+                  v.step_s = h;
+                  v.atmosphere = a;
+                  v.gravity_direction = g;
+                  v.constants = k;
+                  v.recording_lag_frames = lag;
+                  v.sample = smp;
+                  v.deltas.assign(spec.dispersions.size(), 0.0);
+                  if (smp >= 0)
+                    for (std::size_t j = 0; j < spec.dispersions.size(); ++j) v.deltas[j] = draw_delta(spec, j, smp);
+                  out.push_back(std::move(v));
+                }
+  return out;
+}
+
+double draw_delta(const VariantSpec& spec, std::size_t j, long sample) {
+  const Dispersion& d = spec.dispersions[j];
+  const auto smp = static_cast<std::uint64_t>(sample);
+  const auto stream = static_cast<std::uint32_t>(j);
+  switch (d.kind) {
+    case Dispersion::Kind::Normal: return d.sigma * standard_normal(spec.seed, smp, stream, 0);
+    case Dispersion::Kind::Uniform: return d.low + (d.high - d.low) * uniform_pair(spec.seed, smp, stream, 0)[0];
+    case Dispersion::Kind::TruncatedNormal:
+      // Rejection: successive draws (counter word 3) until |z| <= limit; the
+      // expected number of draws is 1/P(|z| <= limit), 1.003 at 3 sigma.
+      for (std::uint32_t draw = 0; draw < 1000000u; ++draw) {
+        const double z = standard_normal(spec.seed, smp, stream, draw);
+        if (std::abs(z) <= d.limit_sigma) return d.sigma * z;
+      }
+      throw SpecError("truncated normal of " + d.parameter + ": no draw inside the limit");
+  }
+  return 0.0;
+}
+
+std::pair<Scenario, RunSettings> materialize(const VariantSpec& spec, const Variant& v, const Scenario& nominal,
+                                             const std::filesystem::path& data_dir) {
+  Scenario s = nominal;
+  RunSettings rs;
+  rs.integrator = integrator_from_name(v.integrator);
+  rs.step_s = v.step_s;
+  rs.step_from_scenario = v.step_s == 0.0;
+  rs.error_control = spec.error_control;
+  rs.atmosphere = parse_atmosphere_form(v.atmosphere);
+  rs.gravity_direction = parse_gravity_direction(v.gravity_direction);
+  rs.recording_lag_steps = v.recording_lag_frames;
+  apply_constants_set(s, parse_constants_set(v.constants));
+  for (std::size_t j = 0; j < spec.dispersions.size(); ++j) {
+    const std::string& p = spec.dispersions[j].parameter;
+    const double delta = v.deltas[j];
+    if (delta == 0.0) continue;
+    if (is_model_parameter(p)) {
+      const bool aero = p.rfind("aero.", 0) == 0;
+      const std::string var = p.substr(p.find('.') + 1);
+      const std::filesystem::path model = data_dir / "models" / (aero ? s.aero_model : s.inertia_model);
+      auto& overrides = aero ? s.aero_overrides : s.inertia_overrides;
+      // The nominal is the case's own override if it has one, else the file's value.
+      double base = 0.0;
+      bool found = false;
+      for (auto& [id, value] : overrides)
+        if (id == var) {
+          base = value;
+          found = true;
+          value = base + delta;
+        }
+      if (!found) overrides.emplace_back(var, model_constant(model, var) + delta);
+    } else {
+      double unit_to_si = 1.0;
+      ic_component(s.initial, p, unit_to_si) += delta * unit_to_si;
+    }
+  }
+  return {std::move(s), rs};
+}
+
+}  // namespace sixdof::sweeps

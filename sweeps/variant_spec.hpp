@@ -1,0 +1,93 @@
+// The variant spec: which cases, the cartesian grid of implementation
+// choices, and the Monte-Carlo dispersions (docs/batch.md). Read from a TOML
+// file or built from command-line options; expanded into a flat, ordered list
+// of variants, each of which can be rebuilt alone from (spec, index).
+#pragma once
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/scenario/simulation.hpp"
+
+namespace sixdof::reference {
+class Catalog;
+}
+
+namespace sixdof::sweeps {
+
+struct SpecError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// "si": exact SI conversions, omega 7.292115e-5 rad/s (what the NESC tools used).
+// "spreadsheet": the workbook's 3.28084 ft/m for the Earth's size (radius and
+// GM scaled by 3.28084 * 0.3048) and omega 0.004178073 deg/s (CASES.md §0).
+enum class ConstantsSet { Si, Spreadsheet };
+ConstantsSet parse_constants_set(const std::string& text);
+std::string constants_set_name(ConstantsSet c);
+void apply_constants_set(Scenario& scenario, ConstantsSet set);
+
+struct Dispersion {
+  enum class Kind { Normal, Uniform, TruncatedNormal };
+  std::string parameter;  // e.g. "initial.euler_deg.pitch", "aero.CD", "inertia.XMASS"
+  Kind kind = Kind::Normal;
+  double sigma = 0.0;        // Normal, TruncatedNormal (in the parameter's unit)
+  double low = 0.0, high = 0.0;  // Uniform bounds of the perturbation
+  double limit_sigma = 3.0;  // TruncatedNormal: |delta| <= limit_sigma * sigma
+};
+
+struct VariantSpec {
+  std::string name;
+  std::string source_text;                 // the spec as given (stored with the results)
+  std::vector<std::string> cases;          // case ids, expanded from "all"
+  std::vector<std::string> integrators{"rk4"};
+  std::vector<double> steps_s{0.0};        // 0: each case's own step
+  std::vector<std::string> atmospheres{"equations"};
+  std::vector<std::string> gravity_directions{"full"};
+  std::vector<std::string> constants{"si"};
+  std::vector<int> recording_lag_frames{0};
+  ErrorControl error_control;
+  // Monte-Carlo: samples = 0 means no dispersion (one run per grid point).
+  long samples = 0;
+  std::uint64_t seed = 0;
+  std::vector<Dispersion> dispersions;
+};
+
+// Reads a spec file; cases "all" means every runnable case of the catalog.
+VariantSpec read_variant_spec(const std::filesystem::path& file, const reference::Catalog& catalog);
+// Checks every value of a spec built in code (CLI options) the same way.
+void validate(const VariantSpec& spec, const reference::Catalog& catalog);
+
+struct Variant {
+  std::size_t index = 0;
+  std::string case_id;
+  std::string integrator;
+  double step_s = 0.0;
+  std::string atmosphere;
+  std::string gravity_direction;
+  std::string constants;
+  int recording_lag_frames = 0;
+  long sample = -1;              // -1: not a Monte-Carlo sample
+  std::vector<double> deltas;    // one per spec dispersion (0 when sample < 0)
+};
+
+// Order: case, integrator, step, atmosphere, gravity direction, constants,
+// lag, sample (last varies fastest). Deterministic.
+std::vector<Variant> expand(const VariantSpec& spec);
+
+// The perturbation of dispersion j for a sample: a pure function of
+// (seed, sample, j).
+double draw_delta(const VariantSpec& spec, std::size_t j, long sample);
+
+// The scenario and settings one variant runs with. Scenario-level
+// dispersions (initial conditions) are applied to the copy; model constants
+// (aero.X, inertia.X) become DAVE-ML overrides of the nominal value read from
+// the model file (so data_dir is needed).
+std::pair<Scenario, RunSettings> materialize(const VariantSpec& spec, const Variant& v, const Scenario& nominal,
+                                             const std::filesystem::path& data_dir);
+
+}  // namespace sixdof::sweeps

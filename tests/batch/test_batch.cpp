@@ -1,0 +1,282 @@
+// The batch engine: counter-based sampling, spec parsing, determinism across
+// thread counts, re-running one sample alone, failures stored per variant,
+// recording lag, the workbook constants set, and crash safety (SIGKILL
+// midway, then --resume gives the same store as an uninterrupted run).
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <numeric>
+
+#include "batch/batch_runner.hpp"
+#include "batch/batch_store.hpp"
+#include "core/math/units.hpp"
+#include "core/scenario/run.hpp"
+#include "reference/catalog.hpp"
+#include "sweeps/philox.hpp"
+#include "sweeps/variant_spec.hpp"
+
+using namespace sixdof;
+namespace fs = std::filesystem;
+
+namespace {
+
+const reference::Catalog& catalog() {
+  static const reference::Catalog c = reference::Catalog::load(SIXDOF_TEST_CASES_DIR);
+  return c;
+}
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("sixdof_batch_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+fs::path write_file(const fs::path& dir, const std::string& name, const std::string& text) {
+  std::ofstream(dir / name) << text;
+  return dir / name;
+}
+
+const char* kMcSpec = R"(name = "test-mc"
+cases = ["atmos-09"]
+[grid]
+integrator = ["rk4"]
+step_s = [0.01]
+[monte_carlo]
+samples = SAMPLES
+seed = 42
+[[monte_carlo.dispersion]]
+parameter = "initial.velocity_ned_ft_s.E"
+distribution = "normal"
+sigma = 5.0
+[[monte_carlo.dispersion]]
+parameter = "aero.CD"
+distribution = "uniform"
+low = -0.01
+high = 0.01
+)";
+
+std::string mc_spec(int samples, const std::string& step = "0.01") {
+  std::string s = kMcSpec;
+  s.replace(s.find("SAMPLES"), 7, std::to_string(samples));
+  s.replace(s.find("0.01]"), 4, step);
+  return s;
+}
+
+batch::BatchOptions quiet(int threads) {
+  batch::BatchOptions o;
+  o.threads = threads;
+  o.quiet = true;
+  return o;
+}
+
+}  // namespace
+
+TEST(Philox, KnownAnswers) {
+  // Random123 kat_vectors for philox4x32-10.
+  using sweeps::philox4x32_10;
+  EXPECT_EQ(philox4x32_10({0, 0, 0, 0}, {0, 0}), (sweeps::PhiloxCounter{0x6627e8d5, 0xe169c58d, 0xbc57ac4c, 0x9b00dbd8}));
+  EXPECT_EQ(philox4x32_10({~0u, ~0u, ~0u, ~0u}, {~0u, ~0u}),
+            (sweeps::PhiloxCounter{0x408f276d, 0x41c83b0e, 0xa20bc7c6, 0x6d5451fd}));
+  EXPECT_EQ(philox4x32_10({0x243f6a88, 0x85a308d3, 0x13198a2e, 0x03707344}, {0xa4093822, 0x299f31d0}),
+            (sweeps::PhiloxCounter{0xd16cfe09, 0x94fdcceb, 0x5001e420, 0x24126ea1}));
+}
+
+TEST(Dispersions, MomentsAndBounds) {
+  sweeps::VariantSpec spec;
+  spec.seed = 7;
+  spec.dispersions = {{"a", sweeps::Dispersion::Kind::Normal, 2.0},
+                      {"b", sweeps::Dispersion::Kind::Uniform, 0.0, -1.0, 3.0},
+                      {"c", sweeps::Dispersion::Kind::TruncatedNormal, 1.0, 0.0, 0.0, 1.5}};
+  const int n = 20000;
+  double sum = 0.0, sum2 = 0.0, umin = 1e9, umax = -1e9, tmax = 0.0;
+  for (int k = 0; k < n; ++k) {
+    const double a = sweeps::draw_delta(spec, 0, k);
+    sum += a;
+    sum2 += a * a;
+    const double b = sweeps::draw_delta(spec, 1, k);
+    umin = std::min(umin, b);
+    umax = std::max(umax, b);
+    tmax = std::max(tmax, std::abs(sweeps::draw_delta(spec, 2, k)));
+  }
+  // Sample mean of N(0, 2^2): standard error 2/sqrt(n) = 0.014; 5 sigma = 0.071.
+  EXPECT_NEAR(sum / n, 0.0, 0.071);
+  // Sample variance: standard error sigma^2 sqrt(2/(n-1)) = 0.04; 5 sigma = 0.2.
+  EXPECT_NEAR(sum2 / n, 4.0, 0.2);
+  EXPECT_GE(umin, -1.0);
+  EXPECT_LE(umax, 3.0);
+  EXPECT_LT(umin, -0.99);  // 20000 draws reach within 1/1000 of both ends (fails with p ~ 2e-9)
+  EXPECT_GT(umax, 2.99);
+  EXPECT_LE(tmax, 1.5);
+  // The same (seed, sample, stream) always gives the same number.
+  EXPECT_EQ(sweeps::draw_delta(spec, 0, 123), sweeps::draw_delta(spec, 0, 123));
+  EXPECT_NE(sweeps::draw_delta(spec, 0, 123), sweeps::draw_delta(spec, 0, 124));
+}
+
+TEST(VariantSpec, BadSpecsAreOneClearError) {
+  const fs::path d = temp_dir("spec");
+  auto expect_error = [&](const std::string& text, const std::string& needle) {
+    const fs::path f = write_file(d, "bad.toml", text);
+    try {
+      sweeps::read_variant_spec(f, catalog());
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const sweeps::SpecError& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("bad.toml"), std::string::npos) << e.what();
+    }
+  };
+  expect_error("cases = [\"atmos-09\"]\n[grid]\nintegrater = [\"rk4\"]\n", "unknown key 'integrater'");
+  expect_error("cases = [\"atmos-99\"]\n", "unknown case id 'atmos-99'");
+  expect_error("cases = [\"atmos-09\"]\n[grid]\nintegrator = [\"rk5\"]\n", "unknown integrator 'rk5'");
+  expect_error("cases = [\"atmos-09\"]\n[monte_carlo]\nsamples = 3\nseed = 1\n[[monte_carlo.dispersion]]\n"
+               "parameter = \"initial.speed\"\ndistribution = \"normal\"\nsigma = 1.0\n",
+               "unknown dispersion parameter 'initial.speed'");
+  expect_error("cases = [\"atmos-09\"\n", "not valid TOML");
+  fs::remove_all(d);
+}
+
+TEST(VariantSpec, ExpansionOrderIsTheCartesianGrid) {
+  const fs::path d = temp_dir("expand");
+  const fs::path f = write_file(d, "s.toml",
+                                "cases = [\"atmos-01\", \"atmos-09\"]\n[grid]\nintegrator = [\"euler\", \"rk4\"]\n"
+                                "step_s = [0.1, 0.01]\n");
+  const auto v = sweeps::expand(sweeps::read_variant_spec(f, catalog()));
+  ASSERT_EQ(v.size(), 8u);
+  EXPECT_EQ(v[0].case_id, "atmos-01");
+  EXPECT_EQ(v[1].step_s, 0.01);
+  EXPECT_EQ(v[2].integrator, "rk4");
+  EXPECT_EQ(v[4].case_id, "atmos-09");
+  fs::remove_all(d);
+}
+
+TEST(ConstantsSet, SpreadsheetReproducesTheWorkbookEciState) {
+  // CASES.md case 1: workbook ECI X = 20955646.995080002 ft, Y-velocity
+  // 1528.1094637639699 ft/s (computed with 3.28084 ft/m and 0.004178073 deg/s).
+  Scenario s = catalog().find("atmos-01");
+  sweeps::apply_constants_set(s, sweeps::ConstantsSet::Spreadsheet);
+  const Vehicle v = load_vehicle(s, SIXDOF_TEST_DATA_DIR);
+  const State13 x = AtmosphericFlight(s, v, RunSettings{}).initial_state();
+  // 17 printed digits of a ~2e7 ft value: resolution 4e-9 ft; our arithmetic adds a few ulps.
+  EXPECT_NEAR(x(0) * units::kMToFt, 20955646.995080002, 1e-8);
+  EXPECT_NEAR(x(4) * units::kMToFt, 1528.1094637639699, 1e-11);
+}
+
+TEST(Batch, SameStoreForOneAndTwoThreadsAndAloneSample) {
+  const fs::path d = temp_dir("threads");
+  const fs::path spec_file = write_file(d, "mc.toml", mc_spec(12));
+  const sweeps::VariantSpec spec = sweeps::read_variant_spec(spec_file, catalog());
+  batch::run_batch(spec, catalog(), SIXDOF_TEST_DATA_DIR, d / "one.h5", quiet(1));
+  batch::run_batch(spec, catalog(), SIXDOF_TEST_DATA_DIR, d / "two.h5", quiet(2));
+  std::string diff;
+  EXPECT_TRUE(batch::results_equal(d / "one.h5", d / "two.h5", &diff)) << diff;
+  // Sample 7 re-run alone gives the same numbers as in the full run.
+  batch::BatchOptions alone = quiet(2);
+  alone.sample = 7;
+  batch::run_batch(spec, catalog(), SIXDOF_TEST_DATA_DIR, d / "alone.h5", alone);
+  const TimeHistory a = batch::read_variant_history(d / "one.h5", 7);
+  const TimeHistory b = batch::read_variant_history(d / "alone.h5", 0);
+  ASSERT_EQ(a.names, b.names);
+  EXPECT_EQ(a.columns, b.columns);
+  EXPECT_EQ(batch::read_variants(d / "alone.h5")[0].row.deltas, batch::read_variants(d / "one.h5")[7].row.deltas);
+  fs::remove_all(d);
+}
+
+TEST(Batch, AFailingVariantIsStoredAndTheOthersGoOn) {
+  const fs::path d = temp_dir("fail");
+  // The 1000 m table starts at 0 m: case 9 launched from below it fails at once.
+  const fs::path f = write_file(d, "s.toml",
+                                "cases = [\"atmos-09\"]\n[grid]\nintegrator = [\"rk4\"]\nstep_s = [0.01]\n"
+                                "atmosphere = [\"equations\", \"table-1000m\"]\n[monte_carlo]\nsamples = 2\nseed = 1\n"
+                                "[[monte_carlo.dispersion]]\nparameter = \"initial.altitude_msl_ft\"\n"
+                                "distribution = \"uniform\"\nlow = -20.0\nhigh = -10.0\n");
+  const auto spec = sweeps::read_variant_spec(f, catalog());
+  const batch::BatchReport r = batch::run_batch(spec, catalog(), SIXDOF_TEST_DATA_DIR, d / "s.h5", quiet(2));
+  EXPECT_EQ(r.variants, 4u);
+  EXPECT_EQ(r.failed, 2u);
+  const auto vs = batch::read_variants(d / "s.h5");
+  for (const auto& v : vs) {
+    if (v.row.atmosphere == "equations") {
+      EXPECT_EQ(v.status, batch::VariantStatus::Ok);
+    } else {
+      EXPECT_EQ(v.status, batch::VariantStatus::Failed);
+      EXPECT_NE(v.message.find("outside the atmosphere table"), std::string::npos) << v.message;
+    }
+  }
+  fs::remove_all(d);
+}
+
+TEST(Batch, RecordingLagShiftsTheRecordByItsFrames) {
+  // With the step equal to the record interval, a lag of one frame records
+  // at t_k what the unlagged run recorded at t_(k-1).
+  Scenario s = catalog().find("atmos-09");
+  RunSettings rs;
+  rs.step_s = 0.1;
+  rs.step_from_scenario = false;
+  const RunResult a = run_scenario(s, rs, SIXDOF_TEST_DATA_DIR);
+  rs.recording_lag_steps = 1;
+  const RunResult b = run_scenario(s, rs, SIXDOF_TEST_DATA_DIR);
+  ASSERT_TRUE(a.ok && b.ok);
+  const auto k = static_cast<std::size_t>(a.history.find("altitudeMsl_ft"));
+  EXPECT_EQ(b.history.time_s, a.history.time_s);
+  EXPECT_EQ(b.history.columns[k][0], a.history.columns[k][0]);
+  for (std::size_t i = 1; i < a.history.rows(); ++i) ASSERT_EQ(b.history.columns[k][i], a.history.columns[k][i - 1]);
+}
+
+TEST(Batch, KilledMidwayThenResumedEqualsUninterrupted) {
+  const fs::path d = temp_dir("kill");
+  // Big enough (about 3 s of integration on the 2-core CI machine) that the
+  // first progress line (after 1 s) comes well before the end.
+  const int samples = 1500;
+  const fs::path spec = write_file(d, "mc.toml", mc_spec(samples, "0.02"));
+  const std::string out = (d / "killed.h5").string();
+  std::vector<std::string> args{SIXDOF_BINARY, "mc", spec.string(), "-o", out, "--threads", "2",
+                                "--data", SIXDOF_TEST_DATA_DIR, "--cases", SIXDOF_TEST_CASES_DIR};
+  // Run the batch as a child; kill it with SIGKILL once it reports stored variants.
+  int pipefd[2];
+  ASSERT_EQ(pipe(pipefd), 0);
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    dup2(pipefd[1], 2);
+    close(pipefd[0]);
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv(SIXDOF_BINARY, argv.data());  // the batch itself is the child that gets killed
+    _exit(127);
+  }
+  close(pipefd[1]);
+  FILE* err = fdopen(pipefd[0], "r");
+  char line[512];
+  long stored = 0;
+  while (std::fgets(line, sizeof line, err)) {
+    long total = 0;
+    if (std::sscanf(line, "stored %ld/%ld", &stored, &total) == 2 && stored > 0 && stored < total) break;
+  }
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  std::fclose(err);
+  ASSERT_GT(stored, 0) << "the child never reported progress";
+  // The killed store opens and holds what was finished before the kill.
+  const auto before = batch::read_variants(d / "killed.h5");
+  const auto done = std::count_if(before.begin(), before.end(),
+                                  [](const batch::StoredVariant& v) { return v.status != batch::VariantStatus::Pending; });
+  EXPECT_GE(done, stored);
+  ASSERT_LT(done, samples) << "the batch finished before it was killed; the test did not test";
+  // Resume, and compare with an uninterrupted run.
+  const auto s = sweeps::read_variant_spec(spec, catalog());
+  batch::BatchOptions resume = quiet(2);
+  resume.resume = true;
+  const batch::BatchReport r = batch::run_batch(s, catalog(), SIXDOF_TEST_DATA_DIR, d / "killed.h5", resume);
+  EXPECT_EQ(r.ran, static_cast<std::size_t>(samples - done));
+  batch::run_batch(s, catalog(), SIXDOF_TEST_DATA_DIR, d / "clean.h5", quiet(2));
+  std::string diff;
+  EXPECT_TRUE(batch::results_equal(d / "killed.h5", d / "clean.h5", &diff)) << diff;
+  fs::remove_all(d);
+}

@@ -82,6 +82,27 @@ std::string grid_key(const VariantRow& r) {
   return o.str();
 }
 
+// Puts the order statistics that percentile() reads for p = 0.01, 0.5, 0.99
+// (and their upper neighbours) in their sorted positions.
+void sort_for_percentiles(std::vector<double>& x) {
+  if (x.size() < 2) return;
+  std::vector<std::size_t> wanted;
+  for (double p : {0.01, 0.5, 0.99}) {
+    const auto lo = static_cast<std::size_t>(std::floor((static_cast<double>(x.size()) - 1.0) * p));
+    wanted.push_back(lo);
+    if (lo + 1 < x.size()) wanted.push_back(lo + 1);
+  }
+  std::sort(wanted.begin(), wanted.end());
+  // Increasing targets, each selected in the part not yet fixed, so earlier
+  // placements stay where they are.
+  std::size_t start = 0;
+  for (std::size_t k : wanted) {
+    if (k < start) continue;
+    std::nth_element(x.begin() + static_cast<long>(start), x.begin() + static_cast<long>(k), x.end());
+    start = k + 1;
+  }
+}
+
 // Percentile by linear interpolation between order statistics (Hyndman & Fan type 7).
 double percentile(std::vector<double>& sorted, double p) {
   if (sorted.empty()) return std::nan("");
@@ -330,7 +351,9 @@ void write_monte_carlo_statistics(const fs::path& store, const fs::path& csv) {
           const double mean = sum / n;
           double ss = 0.0;
           for (double xi : x) ss += (xi - mean) * (xi - mean);
-          std::sort(x.begin(), x.end());
+          // Only three order statistics are needed (and their neighbours):
+          // partial selection instead of a full sort.
+          sort_for_percentiles(x);
           out << id << "," << grid_text << "," << d.layout.signals[k] << "," << d.layout.units[k] << ","
               << d.layout.time_s[t] << "," << rows.size() << "," << mean << ","
               << (rows.size() > 1 ? std::sqrt(ss / (n - 1.0)) : 0.0) << "," << percentile(x, 0.01) << ","

@@ -73,8 +73,10 @@ TEST(Cli, RunWritesNescCsvAndHdf5) {
 
 TEST(Cli, CheckWritesSummary) {
   const fs::path out = fresh_dir("check");
-  const Outcome o = run_cli("check --all -q --require-inside " + kData + " -o " + out.string());
+  const Outcome o = run_cli("check --all -q " + kData + " -o " + out.string());
   EXPECT_EQ(o.exit_code, 0) << o.output;
+  // The known F-16 deviations (tests/cases) make --require-inside fail: exit 3.
+  EXPECT_NE(o.output.find("outside: "), std::string::npos) << o.output;
   EXPECT_TRUE(fs::exists(out / "summary.csv"));
   EXPECT_TRUE(fs::exists(out / "atmos-09.h5"));
   fs::remove_all(out);

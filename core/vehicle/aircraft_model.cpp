@@ -7,16 +7,7 @@ namespace {
 
 using Port = AircraftModel::Port;
 
-Port bind(const daveml::Model& m, const char* name, bool required) {
-  Port p;
-  p.slot = required ? m.require(name) : m.find(name);
-  if (p.slot >= 0) {
-    const daveml::UnitToSi u = daveml::unit_to_si(m.units(p.slot));
-    p.scale = u.scale;
-    p.offset = u.offset;
-  }
-  return p;
-}
+Port bind(const daveml::Model& m, const char* name, bool required) { return daveml::bind_port(m, name, required); }
 
 // An input port must be an input of its model: writing a computed variable
 // would be silently overwritten by evaluate(). An optional port binds only to
@@ -31,12 +22,8 @@ Port bind_input(const daveml::Model& m, const char* name, bool required) {
   return p;
 }
 
-inline void put(std::span<double> ws, const Port& p, double si) {
-  if (p.slot >= 0) ws[static_cast<std::size_t>(p.slot)] = (si - p.offset) / p.scale;
-}
-inline double get(std::span<const double> ws, const Port& p) {
-  return p.slot >= 0 ? ws[static_cast<std::size_t>(p.slot)] * p.scale + p.offset : 0.0;
-}
+inline void put(std::span<double> ws, const Port& p, double si) { p.write_si(ws, si); }
+inline double get(std::span<const double> ws, const Port& p) { return p.read_si(ws); }
 
 }  // namespace
 

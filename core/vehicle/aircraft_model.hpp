@@ -84,11 +84,7 @@ class AircraftModel {
   const MassProperties& mass() const { return mass_; }
   const daveml::Model& control_model() const { return control_; }
 
-  struct Port {
-    int slot = -1;
-    double scale = 1.0;   // SI = model * scale + offset
-    double offset = 0.0;
-  };
+  using Port = daveml::Port;
 
  private:
   daveml::Model aero_, prop_, control_;

@@ -41,14 +41,7 @@ class CoefficientAero {
   AeroLoads loads(const AirData& air, std::span<double> ws) const;
 
  private:
-  struct Port {
-    int slot = -1;
-    double scale = 1.0;   // SI = model * scale + offset
-    double offset = 0.0;
-  };
-  Port port(const char* id, bool required) const;
-  void set_input(std::span<double> ws, const Port& p, double value_si) const;
-  double get_output(std::span<double> ws, const Port& p) const;
+  using Port = daveml::Port;
 
   daveml::Model model_;
   Port vrw_, pb_, qb_, rb_, alpha_, beta_, mach_;

@@ -283,4 +283,15 @@ std::vector<Model::ShotResult> Model::run_check_data() const {
   return results;
 }
 
+Port bind_port(const Model& model, std::string_view name, bool required) {
+  Port p;
+  p.slot = required ? model.require(name) : model.find(name);
+  if (p.slot >= 0) {
+    const UnitToSi u = unit_to_si(model.units(p.slot));
+    p.scale = u.scale;
+    p.offset = u.offset;
+  }
+  return p;
+}
+
 }  // namespace sixdof::daveml

@@ -125,6 +125,24 @@ struct UnitToSi {
   double offset = 0.0;
 };
 
+// One variable of a model seen from SI code: its slot and unit conversion,
+// bound once at load so that nothing is looked up while stepping. An unbound
+// port (slot -1) ignores writes and reads 0.
+struct Port {
+  int slot = -1;
+  double scale = 1.0;  // SI = model value * scale + offset
+  double offset = 0.0;
+  bool bound() const { return slot >= 0; }
+  void write_si(std::span<double> ws, double si) const {
+    if (slot >= 0) ws[static_cast<std::size_t>(slot)] = (si - offset) / scale;
+  }
+  double read_si(std::span<const double> ws) const {
+    return slot >= 0 ? ws[static_cast<std::size_t>(slot)] * scale + offset : 0.0;
+  }
+};
+// Binds by varID or name; `required` throws ModelError naming the file and variable.
+Port bind_port(const Model& model, std::string_view varID_or_name, bool required);
+
 // Parses a DAVE-ML units string by the S-119 convention (concatenated symbols,
 // trailing digit = power, '_' = per, leading '_' = "per ..."), e.g. "ft_s2",
 // "slugft2", "ftlbf", "_rad", plus the irregular strings of the NESC files

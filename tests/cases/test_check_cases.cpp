@@ -63,15 +63,23 @@ TEST_P(CheckCase, RunsAndIsInsideTheFamily) {
   // No NESC time histories exist for the orbital cases (no nesc_folder): running to
   // the end and recording every sample is what can be checked here; their physics
   // is verified independently in tests/orbital/.
-  if (!s.nesc_folder) GTEST_SKIP() << s.id << ": no reference data; the run itself is checked above";
+  if (!s.nesc_folder) {
+    RecordProperty("comparison", "no reference data; the run itself is checked above");
+    return;
+  }
   const auto sims = reference::load_reference_sims(SIXDOF_TEST_DATA_DIR, *s.nesc_folder);
   const reference::CaseComparison cmp = reference::compare_case(s.id, run.history, sims);
-  if (!cmp.has_reference) GTEST_SKIP() << s.id << ": reference data withheld; the run itself is checked above";
+  if (!cmp.has_reference) {
+    RecordProperty("comparison", "reference data withheld; the run itself is checked above");
+    return;
+  }
   // With a single complete SIM (case 17: only SIM 06) no signal has a family
   // (docs/comparison.md): the rule gives no verdict, and neither does this test.
   using V = reference::SignalComparison::Verdict;
-  if (cmp.count(V::Inside) + cmp.count(V::Outside) == 0)
-    GTEST_SKIP() << s.id << ": one complete SIM only, no family to be inside; see docs/case17.md";
+  if (cmp.count(V::Inside) + cmp.count(V::Outside) == 0) {
+    RecordProperty("comparison", "one complete SIM only, no family to be inside; see docs/case17.md");
+    return;
+  }
   for (const auto& sig : cmp.signals) {
     if (const KnownOutside* k = known_outside(s.id, sig.signal)) {
       EXPECT_EQ(sig.verdict, V::Outside) << s.id << " " << sig.signal << " is inside now: remove it from kKnownOutside";

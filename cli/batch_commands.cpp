@@ -13,16 +13,9 @@
 namespace sixdof::cli {
 namespace fs = std::filesystem;
 
-namespace {
-fs::path catalog_dir(const CommonOptions& opt) {
-  if (opt.cases_dir) return *opt.cases_dir;
-  if (const char* env = std::getenv("SIXDOF_CASES"); env && *env) return env;
-  return SIXDOF_CASES_DIR;
-}
-}  // namespace
 
 int cmd_batch(const CommonOptions& opt, const BatchCommandOptions& b) {
-  const reference::Catalog catalog = reference::Catalog::load(catalog_dir(opt));
+  const reference::Catalog catalog = load_catalog(opt);
   const fs::path data_dir = reference::resolve_data_dir(opt.data_dir, SIXDOF_DEFAULT_DATA_DIR);
   sweeps::VariantSpec spec;
   if (b.spec_file) {

@@ -116,8 +116,7 @@ Measurement batch_mc(const reference::Catalog& catalog, const fs::path& data, in
 }  // namespace
 
 int cmd_bench(const CommonOptions& opt, bool json, bool with_mc10k) {
-  const reference::Catalog catalog =
-      reference::Catalog::load(opt.cases_dir ? fs::path(*opt.cases_dir) : fs::path(SIXDOF_CASES_DIR));
+  const reference::Catalog catalog = load_catalog(opt);
   const fs::path data = reference::resolve_data_dir(opt.data_dir, SIXDOF_DEFAULT_DATA_DIR);
   std::vector<Measurement> ms;
   for (const char* id : {"atmos-02", "atmos-09", "atmos-11", "orbit-03B"}) ms.push_back(scalar(catalog, data, id, 1.0));

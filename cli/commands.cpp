@@ -24,11 +24,6 @@ namespace sixdof::cli {
 namespace fs = std::filesystem;
 namespace {
 
-fs::path cases_dir(const CommonOptions& opt) {
-  if (opt.cases_dir) return *opt.cases_dir;
-  if (const char* env = std::getenv("SIXDOF_CASES"); env && *env) return env;
-  return SIXDOF_CASES_DIR;
-}
 
 RunSettings run_settings(const CommonOptions& opt) {
   RunSettings s;
@@ -151,8 +146,16 @@ int run_and_report(const CommonOptions& opt, const std::vector<const Scenario*>&
 
 }  // namespace
 
+std::filesystem::path cases_dir(const CommonOptions& opt) {
+  if (opt.cases_dir) return *opt.cases_dir;
+  if (const char* env = std::getenv("SIXDOF_CASES"); env && *env) return env;
+  return SIXDOF_CASES_DIR;
+}
+
+reference::Catalog load_catalog(const CommonOptions& opt) { return reference::Catalog::load(cases_dir(opt)); }
+
 int cmd_cases(const CommonOptions& opt) {
-  const reference::Catalog catalog = reference::Catalog::load(cases_dir(opt));
+  const reference::Catalog catalog = load_catalog(opt);
   for (const Scenario& s : catalog.all()) {
     std::cout << std::left << std::setw(12) << s.id << std::setw(13) << (s.runnable ? "runnable" : "not yet")
               << s.title << "\n";
@@ -184,7 +187,7 @@ int cmd_daveml_check(const std::string& file, bool quiet) {
 
 int cmd_trim(const CommonOptions& opt, const std::string& id, bool only_selected_definition) {
   using namespace units;
-  const reference::Catalog catalog = reference::Catalog::load(cases_dir(opt));
+  const reference::Catalog catalog = load_catalog(opt);
   const Scenario& s = catalog.find(id);  // trimming needs the definition, not runnable = true
   if (!s.aircraft) throw std::invalid_argument("case " + id + " has no [trim]: not an aircraft case");
   const fs::path data_dir = reference::resolve_data_dir(opt.data_dir, SIXDOF_DEFAULT_DATA_DIR);
@@ -222,18 +225,18 @@ int cmd_trim(const CommonOptions& opt, const std::string& id, bool only_selected
 }
 
 int cmd_run(const CommonOptions& opt, const std::vector<std::string>& ids, const std::string& out_dir) {
-  const reference::Catalog catalog = reference::Catalog::load(cases_dir(opt));
+  const reference::Catalog catalog = load_catalog(opt);
   return run_and_report(opt, select(catalog, ids), fs::path(out_dir), false, false);
 }
 
 int cmd_check(const CommonOptions& opt, const std::string& out_dir, bool require_inside) {
-  const reference::Catalog catalog = reference::Catalog::load(cases_dir(opt));
+  const reference::Catalog catalog = load_catalog(opt);
   return run_and_report(opt, catalog.runnable(), fs::path(out_dir), true, require_inside);
 }
 
 int cmd_compare(const CommonOptions& opt, std::vector<std::string> ids, bool all,
                 const std::optional<std::string>& results_dir, const std::optional<std::string>& out_dir) {
-  const reference::Catalog catalog = reference::Catalog::load(cases_dir(opt));
+  const reference::Catalog catalog = load_catalog(opt);
   if (all == !ids.empty()) throw std::invalid_argument("compare: give case ids or --all (not both)");
   std::vector<const Scenario*> scenarios;
   if (all) {

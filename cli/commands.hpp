@@ -1,9 +1,14 @@
 // The sixdof subcommands, separate from main.cpp so that only main.cpp pays
 // for CLI11's headers. Each returns the process exit code.
 #pragma once
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
+
+namespace sixdof::reference {
+class Catalog;
+}
 
 namespace sixdof::cli {
 
@@ -17,6 +22,10 @@ struct CommonOptions {
   std::string trim_definition = "hold-local-level";
   bool quiet = false;
 };
+
+// The scenario catalog: --cases, then $SIXDOF_CASES, then reference/cases.
+std::filesystem::path cases_dir(const CommonOptions& opt);
+reference::Catalog load_catalog(const CommonOptions& opt);
 
 int cmd_cases(const CommonOptions& opt);
 // Runs every checkData staticShot of a DAVE-ML file; 0 if all pass, 1 otherwise.

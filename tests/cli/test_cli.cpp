@@ -97,9 +97,9 @@ TEST(Cli, MissingDataDirectoryNamesItAndItsSource) {
 }
 
 TEST(Cli, NotYetRunnableCaseSaysWhy) {
-  const Outcome o = run_cli("run orbit-full -o /tmp/unused " + kData);
-  if (o.exit_code == 0) GTEST_SKIP() << "orbit-full is runnable now";
+  const Outcome o = run_cli("run atmos-01 -o /tmp/unused " + kData + " --cases " + kFixtures + "/cases_bad/not_runnable");
   EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.output.find("fixture: a case defined but not runnable"), std::string::npos) << o.output;
   EXPECT_NE(o.output.find("not runnable yet"), std::string::npos) << o.output;
 }
 

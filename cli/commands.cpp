@@ -12,19 +12,19 @@
 #include "core/math/units.hpp"
 #include "core/scenario/aircraft_flight.hpp"
 #include "core/vehicle/daveml/model.hpp"
+#include "core/scenario/initial_report.hpp"
 #include "outputs/hdf5_store.hpp"
+#include "outputs/initial_conditions_writer.hpp"
 #include "outputs/nesc_csv_writer.hpp"
 #include "reference/catalog.hpp"
 #include "reference/comparison.hpp"
 #include "reference/data_dir.hpp"
+#include "reference/initial_state_reader.hpp"
 #include "reference/nesc_csv.hpp"
 #include "sweeps/variant_options.hpp"
 
 namespace sixdof::cli {
 namespace fs = std::filesystem;
-namespace {
-
-
 RunSettings run_settings(const CommonOptions& opt) {
   RunSettings s;
   s.integrator = integrator_from_name(opt.integrator);
@@ -40,6 +40,8 @@ RunSettings run_settings(const CommonOptions& opt) {
   s.trim_definition = trim_definition_from_name(opt.trim_definition);
   return s;
 }
+
+namespace {
 
 std::vector<const Scenario*> select(const reference::Catalog& catalog, const std::vector<std::string>& ids) {
   std::vector<const Scenario*> out;
@@ -57,11 +59,23 @@ void make_out_dir(const fs::path& out) {
   if (ec || !fs::is_directory(out)) throw std::runtime_error(out.string() + ": cannot create output directory: " + ec.message());
 }
 
-// Writes OUT/<id>.csv and OUT/<id>.h5. A failed run still writes what it
-// recorded before failing, with its status, so nothing computed is lost.
+// Writes OUT/<id>.csv, OUT/<id>.h5 and OUT/<id>.ic.toml. A failed run still
+// writes what it recorded before failing, with its status, so nothing
+// computed is lost. The initial conditions go into a side file (NESC-format
+// readers do not accept comment lines) and into the .h5 as an attribute.
 void write_outputs(const batch::CaseRun& run, const fs::path& out, const fs::path& data_dir) {
   const Scenario& s = *run.scenario;
   write_nesc_csv(out / (s.id + ".csv"), run.result.history);
+  std::pair<std::string, std::string> ic{"initial_conditions_toml", ""};
+  try {
+    const InitialStateReport report = initial_state_report(s, run.settings, data_dir);
+    ic.second = initial_conditions_text(report, InitialConditionsFormat::Toml);
+    write_initial_conditions_toml(out / (s.id + ".ic.toml"), report);
+  } catch (const std::exception& e) {
+    // A trim that fails or a model file that cannot be read fails the run the
+    // same way (its status says so): record why, keep writing its results.
+    ic = {"initial_conditions_error", e.what()};
+  }
   write_time_history_h5(out / (s.id + ".h5"), run.result.history,
                                  {{"case_id", s.id},
                                   {"title", s.title},
@@ -70,7 +84,8 @@ void write_outputs(const batch::CaseRun& run, const fs::path& out, const fs::pat
                                   {"status", run.result.status},
                                   {"data_dir", data_dir.string()},
                                   {"scenario_file", s.file.string()},
-                                  {"scenario_toml", s.source_text}});
+                                  {"scenario_toml", s.source_text},
+                                  ic});
 }
 
 std::vector<std::pair<std::string, TimeHistory>> load_sims(const fs::path& data_dir, const Scenario& s) {
@@ -224,9 +239,15 @@ int cmd_trim(const CommonOptions& opt, const std::string& id, bool only_selected
   return 0;
 }
 
-int cmd_run(const CommonOptions& opt, const std::vector<std::string>& ids, const std::string& out_dir) {
+int cmd_run(const CommonOptions& opt, const std::vector<std::string>& ids, const std::string& out_dir,
+            const std::optional<std::string>& ic_file) {
   const reference::Catalog catalog = load_catalog(opt);
-  return run_and_report(opt, select(catalog, ids), fs::path(out_dir), false, false);
+  if (!ic_file) return run_and_report(opt, select(catalog, ids), fs::path(out_dir), false, false);
+  // Start from the exact state of an initial-conditions file (sixdof ic).
+  if (ids.size() != 1) throw std::invalid_argument("--ic applies to one case; " + std::to_string(ids.size()) + " given");
+  Scenario s = *select(catalog, ids).front();
+  s.given_initial = reference::read_initial_state_file(*ic_file, s);
+  return run_and_report(opt, {&s}, fs::path(out_dir), false, false);
 }
 
 int cmd_check(const CommonOptions& opt, const std::string& out_dir, bool require_inside) {

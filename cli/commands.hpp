@@ -6,6 +6,9 @@
 #include <string>
 #include <vector>
 
+namespace sixdof {
+struct RunSettings;
+}
 namespace sixdof::reference {
 class Catalog;
 }
@@ -33,7 +36,23 @@ int cmd_daveml_check(const std::string& file, bool quiet);
 // Trims an aircraft case with each of the three trim definitions (or only the
 // one given with --trim-definition) and prints the solution and residuals.
 int cmd_trim(const CommonOptions& opt, const std::string& id, bool only_selected_definition);
-int cmd_run(const CommonOptions& opt, const std::vector<std::string>& ids, const std::string& out_dir);
+// The implementation choices of --integrator, --step, --atmosphere, ... (core/scenario/simulation.hpp).
+RunSettings run_settings(const CommonOptions& opt);
+
+// ic_file: start the one case from the [initial_state] of this file (sixdof ic).
+int cmd_run(const CommonOptions& opt, const std::vector<std::string>& ids, const std::string& out_dir,
+            const std::optional<std::string>& ic_file = std::nullopt);
+// The initial state of a case (or of one variant of a spec) in every frame,
+// with the constants; format "table", "toml" or "json"; to stdout or `out_file`.
+struct IcCommandOptions {
+  std::string case_id;
+  std::optional<std::string> spec_file;
+  std::optional<long> sample;
+  std::optional<std::size_t> variant;
+  std::string format = "table";
+  std::optional<std::string> out_file;
+};
+int cmd_ic(const CommonOptions& opt, const IcCommandOptions& ic);
 int cmd_check(const CommonOptions& opt, const std::string& out_dir, bool require_inside);
 int cmd_compare(const CommonOptions& opt, std::vector<std::string> ids, bool all,
                 const std::optional<std::string>& results_dir, const std::optional<std::string>& out_dir);

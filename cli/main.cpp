@@ -29,11 +29,27 @@ int main(int argc, char** argv) {
 
   std::vector<std::string> run_ids;
   std::string run_out;
+  std::optional<std::string> run_ic;
   auto* run = app.add_subcommand("run", "run cases, write OUT/<case-id>.csv (NESC columns) and OUT/<case-id>.h5\n"
                                         "  example: sixdof run atmos-09 atmos-10 -o out");
   run->add_option("cases", run_ids, "case ids (see 'sixdof cases')")->required();
   run->add_option("-o,--out", run_out, "output directory")->required();
+  run->add_option("--ic", run_ic, "start the (one) case from the [initial_state] of this file (written by 'sixdof ic --format toml'"
+                                  " and by every run as OUT/<case-id>.ic.toml)");
   add_common(run, true);
+
+  IcCommandOptions ic_opt;
+  auto* ic = app.add_subcommand("ic", "a case's initial state in every frame (geodetic, ECEF, ECI, NED, body), with every\n"
+                                      "  constant that enters, in SI and English units with S-119 names\n"
+                                      "  examples: sixdof ic atmos-11\n"
+                                      "            sixdof ic atmos-09 --spec sweeps/examples/atmos-09-mc.toml --sample 17 --format toml");
+  ic->add_option("case", ic_opt.case_id, "case id")->required();
+  ic->add_option("--format", ic_opt.format, "table | toml | json")->capture_default_str();
+  ic->add_option("--spec", ic_opt.spec_file, "a variant spec: the initial state of one of its variants");
+  ic->add_option("--sample", ic_opt.sample, "with --spec: Monte-Carlo sample K of the case (first grid point)");
+  ic->add_option("--variant", ic_opt.variant, "with --spec: variant index (as in the store's summary.csv)");
+  ic->add_option("-o,--out", ic_opt.out_file, "write to this file instead of standard output");
+  add_common(ic, true);
 
   std::string check_out;
   bool check_all = false, require_inside = false;
@@ -123,7 +139,8 @@ int main(int argc, char** argv) {
     if (*cases) return cmd_cases(opt);
     if (*dml_check) return cmd_daveml_check(dml_file, opt.quiet);
     if (*trim) return cmd_trim(opt, trim_id, trim->count("--trim-definition") > 0);
-    if (*run) return cmd_run(opt, run_ids, run_out);
+    if (*run) return cmd_run(opt, run_ids, run_out, run_ic);
+    if (*ic) return cmd_ic(opt, ic_opt);
     if (*check) return cmd_check(opt, check_out, require_inside);
     if (*sweep || *mc) {
       BatchCommandOptions& b = *sweep ? sweep_opt : mc_opt;

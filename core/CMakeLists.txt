@@ -15,6 +15,7 @@ add_library(sixdof_core STATIC
   vehicle/mass_properties.cpp
   scenario/simulation.cpp
   scenario/run.cpp
+  scenario/initial_report.cpp
   scenario/orbital_flight.cpp
   scenario/aircraft_flight.cpp
   scenario/rocket_flight.cpp

@@ -28,6 +28,15 @@ inline EulerSequence euler_sequence_from_name(const std::string& s) {
   throw std::invalid_argument("Euler sequence '" + s + "': expected \"3-2-1\", \"1-2-3\" or \"2-3-1\"");
 }
 
+inline const char* euler_sequence_name(EulerSequence s) {
+  switch (s) {
+    case EulerSequence::Yaw321: return "3-2-1";
+    case EulerSequence::Roll123: return "1-2-3";
+    case EulerSequence::Pitch231: return "2-3-1";
+  }
+  return "?";
+}
+
 inline Matrix3 elementary_rotation(int axis, double a) {
   const double c = std::cos(a), s = std::sin(a);
   Matrix3 R;

@@ -35,7 +35,10 @@ AircraftFlight::AircraftFlight(const Scenario& scenario, const AircraftModel& mo
   // Equivalent airspeed is referred to the sea-level density of the atmosphere in use.
   rho_sea_level_kg_m3_ = atmosphere_.at(0.0).density_kg_m3;
   inertia_inv_B_ = model.mass().inertia_B_kg_m2.inverse();
-  solve_trim(settings.trim_definition);
+  if (scenario.given_initial)
+    use_given_trim(*scenario.given_initial, settings.trim_definition);
+  else
+    solve_trim(settings.trim_definition);
 
   // Control-law inputs after the trim.
   const AutopilotSettings& ap = def_.autopilot;
@@ -150,11 +153,23 @@ void AircraftFlight::solve_trim(TrimDefinition definition) {
   trim_.long_stick_frac = nr.x[2];
   trim_.residual = residual6(nr.x);  // leaves x, o, ws_ at the solution
   trim_.state = x;
+  describe_trim(in, o);
+  if (!nr.converged)
+    throw TrimError(scenario_.id + ": trim (" + std::string(trim_definition_name(definition)) +
+                             ") did not converge in " + std::to_string(nr.iterations) + " Newton iterations; residual (u', w', q') = (" +
+                             std::to_string(nr.residual[0]) + " m/s^2, " + std::to_string(nr.residual[1]) + " m/s^2, " +
+                             std::to_string(nr.residual[2]) + " rad/s^2) at pitch " +
+                             std::to_string(nr.x[0] * 57.29577951308232) + " deg, throttle trim " +
+                             std::to_string(nr.x[1]) + ", long stick trim " + std::to_string(nr.x[2]));
+}
+
+// The trim's derived quantities at its solution (o and ws_ evaluated there).
+void AircraftFlight::describe_trim(const ControlInputs& in, const Observation& o) {
   trim_.alpha_rad = o.air.alpha_rad;
   trim_.tas_m_s = o.air.tas_m_s;
   trim_.mach = o.air.mach;
   trim_.eas_m_s = o.air.tas_m_s * std::sqrt(o.air_state.density_kg_m3 / rho_sea_level_kg_m3_);
-  trim_.w_IB_B = StateView::w_IB_B(x);
+  trim_.w_IB_B = StateView::w_IB_B(trim_.state);
   AircraftFeedback fb;
   fb.air = o.air;
   fb.eas_m_s = trim_.eas_m_s;
@@ -164,13 +179,30 @@ void AircraftFlight::solve_trim(TrimDefinition definition) {
   const AircraftLoads loads = model_.loads(in, fb, ws_);
   trim_.elevator_rad = loads.elevator_rad;
   trim_.power_lever_frac = loads.power_lever_frac;
-  if (!nr.converged)
-    throw TrimError(scenario_.id + ": trim (" + std::string(trim_definition_name(definition)) +
-                             ") did not converge in " + std::to_string(nr.iterations) + " Newton iterations; residual (u', w', q') = (" +
-                             std::to_string(nr.residual[0]) + " m/s^2, " + std::to_string(nr.residual[1]) + " m/s^2, " +
-                             std::to_string(nr.residual[2]) + " rad/s^2) at pitch " +
-                             std::to_string(nr.x[0] * 57.29577951308232) + " deg, throttle trim " +
-                             std::to_string(nr.x[1]) + ", long stick trim " + std::to_string(nr.x[2]));
+}
+
+// Starts from a given trimmed state (Scenario::given_initial): evaluates the
+// derivative there exactly as the trim's last residual did, so every derived
+// quantity (alpha, EAS, elevator, residual) is the same double.
+void AircraftFlight::use_given_trim(const GivenInitialState& given, TrimDefinition definition) {
+  if (!given.trim)
+    throw std::invalid_argument(scenario_.id + ": a given initial state for an aircraft case needs its trim "
+                                "([initial_state.trim]: pitch_rad, throttle_frac, long_stick_frac)");
+  ControlInputs in;  // as in solve_trim: SAS and autopilot off
+  in.trim_throttle_frac = given.trim->throttle_frac;
+  in.trim_long_frac = given.trim->long_stick_frac;
+  State13 xdot;
+  Observation o;
+  derive(0.0, given.x, in, xdot, o);
+  trim_.definition = definition;
+  trim_.converged = true;
+  trim_.iterations = 0;
+  trim_.pitch_rad = given.trim->pitch_rad;
+  trim_.throttle_frac = given.trim->throttle_frac;
+  trim_.long_stick_frac = given.trim->long_stick_frac;
+  trim_.residual = level_flight_residual(scenario_.earth, given.x, xdot);
+  trim_.state = given.x;
+  describe_trim(in, o);
 }
 
 ControlInputs AircraftFlight::inputs_at(double t, const State13& x) const {

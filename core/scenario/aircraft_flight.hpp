@@ -74,6 +74,8 @@ class AircraftFlight {
   ControlInputs inputs_at(double t, const State13& x) const;
   void derive(double t, const State13& x, const ControlInputs& in, State13& xdot, Observation& o);
   void solve_trim(TrimDefinition definition);
+  void use_given_trim(const GivenInitialState& given, TrimDefinition definition);
+  void describe_trim(const ControlInputs& in, const Observation& o);
 
   const Scenario& scenario_;
   const AircraftDefinition& def_;

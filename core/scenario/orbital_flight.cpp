@@ -60,8 +60,10 @@ OrbitalModels load_orbital_models(const OrbitalDefinition& d, const std::filesys
   return m;
 }
 
-OrbitalFlight::OrbitalFlight(const OrbitalDefinition& def, const OrbitalModels& models)
-    : def_(def),
+OrbitalFlight::OrbitalFlight(const OrbitalDefinition& def, const OrbitalModels& models,
+                             std::optional<State13> given_initial_state)
+    : given_initial_state_(std::move(given_initial_state)),
+      def_(def),
       models_(models),
       orientation_(TimeScales(def.epoch_utc, def.time_offsets), def.earth_rotation_rate_rad_s),
       ellipsoid_{"wgs84-orbital", def.equatorial_radius_m, 1.0 / def.inverse_flattening,
@@ -72,6 +74,7 @@ OrbitalFlight::OrbitalFlight(const OrbitalDefinition& def, const OrbitalModels& 
 }
 
 State13 OrbitalFlight::initial_state() const {
+  if (given_initial_state_) return *given_initial_state_;
   const Vector3& r = def_.r_EB_I_m;
   const Vector3& v = def_.v_EB_I_m_s;
   const Matrix3 R_LI = dcm_lvlh_from_inertial(r, v);
@@ -207,7 +210,8 @@ RunResult simulate_orbital(const Scenario& scenario, const RunSettings& settings
   if (!scenario.orbital) throw std::invalid_argument(scenario.id + ": not an orbital scenario");
   const OrbitalDefinition& def = *scenario.orbital;
   const OrbitalModels models = load_orbital_models(def, data_dir);
-  OrbitalFlight flight(def, models);
+  OrbitalFlight flight(def, models,
+                       scenario.given_initial ? std::optional<State13>(scenario.given_initial->x) : std::nullopt);
   return run_flight(flight, scenario.duration_s, scenario.record_interval_s, settings, flight.make_history());
 }
 

@@ -76,7 +76,10 @@ struct OrbitalObservation {
 class OrbitalFlight {
  public:
   using State = State13;
-  OrbitalFlight(const OrbitalDefinition& def, const OrbitalModels& models);
+  // given_initial_state: start from this state instead of the definition's
+  // (Scenario::given_initial, the round trip of `sixdof ic`).
+  OrbitalFlight(const OrbitalDefinition& def, const OrbitalModels& models,
+                std::optional<State13> given_initial_state = std::nullopt);
 
   State13 initial_state() const;
   void operator()(double t, const State13& x, State13& dxdt) const;
@@ -94,6 +97,7 @@ class OrbitalFlight {
   MetInputs met_inputs(double t, const Geodetic& p) const;
 
  private:
+  std::optional<State13> given_initial_state_;
   OrbitalObservation evaluate(double t, const State13& x, bool for_output) const;
   bool records_atmosphere() const;
 

@@ -55,7 +55,7 @@ RocketFlight::RocketFlight(const Scenario& scenario, const TwoStageRocket& rocke
 
 RocketFlight::State RocketFlight::initial_state() const {
   State x = State::Zero();
-  x.head<13>() = initial_state_from(scenario_.earth, scenario_.initial);
+  x.head<13>() = initial_state_of(scenario_);  // propellant used: 0
   return x;
 }
 

@@ -11,6 +11,7 @@
 
 #include "core/atmosphere/wind.hpp"
 #include "core/earth/ellipsoid.hpp"
+#include "core/eom/rigid_body.hpp"
 #include "core/gravitation/gravitation.hpp"
 #include "core/math/rotations.hpp"
 #include "core/scenario/orbital_definition.hpp"
@@ -28,6 +29,21 @@ struct InitialConditions {
   EulerAngles attitude_BN;              // 3-2-1 Euler angles from local NED to body
   Vector3 w_B_rad_s = Vector3::Zero();  // body rates, body axes, relative to `rate_reference`
   BodyRateReference rate_reference = BodyRateReference::Inertial;
+};
+
+// The exact state a run starts from, given instead of derived from the case's
+// initial conditions: `sixdof ic` prints it (17 significant digits, so it reads
+// back to the same doubles) and `sixdof run --ic FILE` starts from it, which
+// reproduces the run bit for bit. For an aircraft case the trim's unknowns are
+// given too and the trim is not solved again.
+struct GivenTrim {
+  double pitch_rad = 0.0;        // the trim's pitch unknown (design reference of the autopilot cases)
+  double throttle_frac = 0.0;    // trimmedPilotControl_throttle
+  double long_stick_frac = 0.0;  // trimmedPilotControl_long
+};
+struct GivenInitialState {
+  State13 x = State13::Zero();   // r_EB_I, v_EB_I, q_IB (body -> inertial), w_IB_B at t = 0
+  std::optional<GivenTrim> trim;
 };
 
 struct Scenario {
@@ -54,6 +70,7 @@ struct Scenario {
   std::vector<std::pair<std::string, double>> aero_overrides;     // varID = value
   std::vector<std::pair<std::string, double>> inertia_overrides;  // varID = value (e.g. dispersed XMASS)
   InitialConditions initial;
+  std::optional<GivenInitialState> given_initial;  // when set, the run starts from it (see above)
   // Set for the aircraft cases (a [trim] section): models, trim, control law, events.
   std::shared_ptr<const AircraftDefinition> aircraft;
   // Set for the orbital cases (category "orbital"): core/scenario/orbital_definition.hpp.

@@ -19,7 +19,12 @@ AtmosphericFlight::AtmosphericFlight(const Scenario& scenario, const Vehicle& ve
   aero_ws_ = vehicle.aero.make_workspace();
 }
 
-State13 AtmosphericFlight::initial_state() const { return initial_state_from(scenario_.earth, scenario_.initial); }
+State13 AtmosphericFlight::initial_state() const { return initial_state_of(scenario_); }
+
+State13 initial_state_of(const Scenario& scenario) {
+  if (scenario.given_initial) return scenario.given_initial->x;
+  return initial_state_from(scenario.earth, scenario.initial);
+}
 
 State13 initial_state_from(const EarthModel& earth, const InitialConditions& ic) {
   // ECI and ECEF coincide at t = 0 (Earth rotation angle 0, CASES.md §0 r15).

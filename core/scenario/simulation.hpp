@@ -70,6 +70,8 @@ void observe_environment(const EarthModel& earth, const GravityField& gravity, c
 
 // The rigid-body state at t = 0 from geodetic initial conditions (ECI = ECEF at t = 0).
 State13 initial_state_from(const EarthModel& earth, const InitialConditions& ic);
+// The scenario's given initial state if it has one, else initial_state_from.
+State13 initial_state_of(const Scenario& scenario);
 
 // The sphere and brick cases (1-10): rigid body, coefficient aerodynamics.
 // A Flight for run_flight (run_loop.hpp).

@@ -1,0 +1,61 @@
+// sixdof ic: a case's initial state in every frame, with its constants.
+#include <filesystem>
+#include <iostream>
+
+#include "cli/commands.hpp"
+#include "core/scenario/initial_report.hpp"
+#include "outputs/initial_conditions_writer.hpp"
+#include "outputs/nesc_csv_writer.hpp"
+#include "reference/catalog.hpp"
+#include "reference/data_dir.hpp"
+#include "sweeps/variant_spec.hpp"
+
+namespace sixdof::cli {
+namespace fs = std::filesystem;
+
+int cmd_ic(const CommonOptions& opt, const IcCommandOptions& ic) {
+  const InitialConditionsFormat format = initial_conditions_format_from_name(ic.format);
+  const reference::Catalog catalog = load_catalog(opt);
+  const fs::path data_dir = reference::resolve_data_dir(opt.data_dir, SIXDOF_DEFAULT_DATA_DIR);
+  const Scenario& nominal = catalog.find(ic.case_id);
+  if (!nominal.runnable)
+    throw std::invalid_argument("case " + ic.case_id + " is defined but not runnable yet: " + nominal.not_runnable_reason);
+  if ((ic.sample || ic.variant) && !ic.spec_file)
+    throw std::invalid_argument("--sample and --variant select a variant of a spec: give --spec FILE");
+
+  Scenario scenario = nominal;
+  RunSettings settings = run_settings(opt);
+  if (ic.spec_file) {
+    // The variant exactly as a batch of this spec runs it (same draws).
+    const sweeps::VariantSpec spec = sweeps::read_variant_spec(*ic.spec_file, catalog);
+    const std::vector<sweeps::Variant> variants = sweeps::expand(spec);
+    const sweeps::Variant* chosen = nullptr;
+    for (const sweeps::Variant& v : variants) {
+      if (ic.variant ? v.index == *ic.variant : (v.case_id == ic.case_id && v.sample == ic.sample.value_or(-1))) {
+        chosen = &v;
+        break;
+      }
+    }
+    if (!chosen)
+      throw std::invalid_argument(*ic.spec_file + ": no variant " +
+                                  (ic.variant ? std::to_string(*ic.variant)
+                                              : "of case " + ic.case_id + " with sample " + std::to_string(ic.sample.value_or(-1))) +
+                                  " (" + std::to_string(variants.size()) + " variants, samples 0.." +
+                                  std::to_string(spec.samples > 0 ? spec.samples - 1 : 0) + ")");
+    if (chosen->case_id != ic.case_id)
+      throw std::invalid_argument(*ic.spec_file + ": variant " + std::to_string(chosen->index) + " is of case " +
+                                  chosen->case_id + ", not " + ic.case_id);
+    std::tie(scenario, settings) = sweeps::materialize(spec, *chosen, catalog.find(chosen->case_id), data_dir);
+  }
+  const InitialStateReport report = initial_state_report(scenario, settings, data_dir);
+  const std::string text = initial_conditions_text(report, format);
+  if (!ic.out_file) {
+    std::cout << text;
+    return 0;
+  }
+  detail::write_file_atomically(*ic.out_file, text.data(), text.size(), "sixdof ic");
+  if (!opt.quiet) std::cerr << ic.case_id << ": initial conditions -> " << *ic.out_file << "\n";
+  return 0;
+}
+
+}  // namespace sixdof::cli

@@ -1,0 +1,149 @@
+#include "core/scenario/initial_report.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "core/earth/lvlh.hpp"
+#include "core/scenario/aircraft_flight.hpp"
+#include "core/scenario/orbital_flight.hpp"
+#include "core/scenario/rocket_flight.hpp"
+
+namespace sixdof {
+namespace {
+
+std::string gravitation_in_words(const Scenario& s, const RunSettings& settings) {
+  if (s.orbital) {
+    const OrbitalDefinition& d = *s.orbital;
+    std::string g = d.gravity == OrbitalGravity::InverseSquare
+                        ? std::string("inverse square")
+                        : std::to_string(d.gravity_degree) + "x" + std::to_string(d.gravity_degree) +
+                              " spherical harmonics (" + d.gravity_field_file + ")";
+    if (d.sun_gravity) g += " + Sun";
+    if (d.moon_gravity) g += " + Moon";
+    return g;
+  }
+  std::string g = s.gravitation == GravitationModel::J2 ? "J2" : "inverse square";
+  if (settings.gravity_direction == GravityDirection::GeocentricRadial) g += ", along the geocentric radius";
+  return g;
+}
+
+// Everything that follows from the state and the frames at t = 0, common to all flights.
+void fill_frames(InitialStateReport& r, const Matrix3& R_BI) {
+  r.r_EB_I = StateView::r_EB_I(r.x);
+  r.v_EB_I = StateView::v_EB_I(r.x);
+  r.w_IB_B = StateView::w_IB_B(r.x);
+  r.q_IB = StateView::q_IB(r.x);
+  r.R_IB = R_BI.transpose();
+  const Vector3 omega_IE_E(0.0, 0.0, r.earth.omega_rad_s);
+  r.r_EB_E = r.R_EI * r.r_EB_I;
+  r.v_EB_E = r.R_EI * r.v_EB_I - omega_IE_E.cross(r.r_EB_E);
+  r.position = geodetic_from_ecef(r.earth, r.r_EB_E);
+  r.geocentric_latitude_rad = std::atan2(r.r_EB_E.z(), std::hypot(r.r_EB_E.x(), r.r_EB_E.y()));
+  const Matrix3 R_NE = dcm_ned_from_ecef(r.position.lat_rad, r.position.lon_rad);
+  r.v_EB_N = R_NE * r.v_EB_E;
+  const Matrix3 R_BN = R_BI * r.R_EI.transpose() * R_NE.transpose();
+  r.euler_BN = euler321_from_dcm(R_BN);
+  r.w_EB_B = r.w_IB_B - R_BI * r.R_EI.transpose() * omega_IE_E;
+  r.v_air_N = r.v_EB_N - r.wind_N;
+}
+
+std::string iso_utc(const CalendarUtc& c) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%04d-%02d-%02dT%02d:%02d:%06.3fZ", c.year, c.month, c.day, c.hour, c.minute,
+                c.second);
+  return buf;
+}
+
+}  // namespace
+
+InitialStateReport initial_state_report(const Scenario& scenario, const RunSettings& settings,
+                                        const std::filesystem::path& data_dir) {
+  InitialStateReport r;
+  r.case_id = scenario.id;
+  r.earth = scenario.earth;
+  r.gravitation = gravitation_in_words(scenario, settings);
+  const std::filesystem::path models = data_dir / "models";
+  Matrix3 R_BI;
+  if (scenario.orbital) {
+    const OrbitalDefinition& def = *scenario.orbital;
+    r.flight = "orbital";
+    const OrbitalModels m = load_orbital_models(def, data_dir);
+    const OrbitalFlight flight(def, m,
+                               scenario.given_initial ? std::optional<State13>(scenario.given_initial->x)
+                                                      : std::nullopt);
+    r.x = flight.initial_state();
+    r.earth = flight.ellipsoid();
+    r.earth.mu_m3_s2 = def.gm_m3_s2;
+    r.earth.j2 = 0.0;  // the zonal terms are in the harmonic field, not a separate J2
+    if (def.sun_gravity) r.sun_gm_m3_s2 = def.sun_gm_m3_s2;
+    if (def.moon_gravity) r.moon_gm_m3_s2 = def.moon_gm_m3_s2;
+    const EarthOrientationState eo = flight.earth_orientation().at(0.0);
+    r.R_EI = eo.R_EI;
+    r.earth_rotation_angle_rad = eo.gast_rad;
+    r.gmst_rad = eo.gmst_rad;
+    r.epoch_utc = iso_utc(def.epoch_utc);
+    const JulianDate tt = flight.earth_orientation().time().tt(0.0);
+    r.jd_tt = tt.jd1 + tt.jd2;
+    R_BI = StateView::q_IB(r.x).toRotationMatrix().transpose();
+    const Matrix3 R_LI = dcm_lvlh_from_inertial(StateView::r_EB_I(r.x), StateView::v_EB_I(r.x));
+    r.euler_BL_sequence = def.attitude_sequence;
+    r.euler_BL = euler_from_dcm(def.attitude_sequence, R_BI * R_LI.transpose());
+    fill_frames(r, R_BI);
+    return r;
+  }
+
+  // Atmospheric flights: ECI and ECEF coincide at t = 0; the observation gives
+  // the wind through the air-relative velocity.
+  Observation o;
+  if (scenario.aircraft) {
+    r.flight = "aircraft";
+    const AircraftModel model = load_aircraft_model(*scenario.aircraft, data_dir);
+    AircraftFlight flight(scenario, model, settings);
+    r.x = flight.initial_state();
+    o = flight.observe(0.0, r.x);
+    const AircraftTrim& t = flight.trim();
+    InitialTrimReport tr;
+    tr.definition = std::string(trim_definition_name(t.definition));
+    tr.given = scenario.given_initial.has_value();
+    tr.iterations = t.iterations;
+    tr.pitch_rad = t.pitch_rad;
+    tr.alpha_rad = t.alpha_rad;
+    tr.throttle_frac = t.throttle_frac;
+    tr.long_stick_frac = t.long_stick_frac;
+    tr.elevator_rad = t.elevator_rad;
+    tr.tas_m_s = t.tas_m_s;
+    tr.eas_m_s = t.eas_m_s;
+    tr.mach = t.mach;
+    tr.residual_dv_B_m_s2 = t.residual.dv_B_m_s2;
+    tr.residual_dw_B_rad_s2 = t.residual.dw_B_rad_s2;
+    r.trim = tr;
+  } else if (scenario.rocket) {
+    r.flight = "rocket";
+    const TwoStageRocket rocket = TwoStageRocket::load(models / scenario.aero_model, models / scenario.inertia_model,
+                                                       models / scenario.rocket->propulsion_model);
+    RocketFlight flight(scenario, rocket, settings);
+    const RocketFlight::State x = flight.initial_state();
+    r.x = x.head<13>();
+    o = flight.observe(0.0, x);
+  } else {
+    r.flight = "atmospheric";
+    const Vehicle vehicle = load_vehicle(scenario, data_dir);
+    AtmosphericFlight flight(scenario, vehicle, settings);
+    r.x = flight.initial_state();
+    o = flight.observe(0.0, r.x);
+  }
+  r.R_EI = Matrix3::Identity();
+  r.earth_rotation_angle_rad = 0.0;
+  r.wind_N = o.v_EB_N - o.R_BN.transpose() * o.air.v_air_B_m_s;
+  fill_frames(r, o.R_BI);
+  return r;
+}
+
+GivenInitialState given_initial_state(const InitialStateReport& report) {
+  GivenInitialState g;
+  g.x = report.x;
+  if (report.trim) g.trim = GivenTrim{report.trim->pitch_rad, report.trim->throttle_frac, report.trim->long_stick_frac};
+  return g;
+}
+
+}  // namespace sixdof

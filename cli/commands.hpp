@@ -53,6 +53,9 @@ struct BatchCommandOptions {
 };
 int cmd_batch(const CommonOptions& opt, const BatchCommandOptions& b);
 int cmd_export(const std::string& store, std::size_t variant, const std::string& out);
+// Attributes every SIM's deviation from sixdof's baseline to implementation
+// choices; writes OUT/explain.csv and OUT/explain.h5 (docs/explain.md).
+int cmd_explain(const CommonOptions& opt, const std::vector<std::string>& ids, bool all, const std::string& out_dir);
 // The standard performance workloads; --mc10k adds the 10,000-sample Monte-Carlo.
 int cmd_bench(const CommonOptions& opt, bool json, bool with_mc10k);
 

@@ -114,6 +114,19 @@ int main(int argc, char** argv) {
   bench->add_flag("--mc10k", bench_mc10k, "also the 10,000-sample Monte-Carlo of case 9 (about a minute)");
   add_common(bench, false);
 
+  std::vector<std::string> explain_ids;
+  bool explain_all = false;
+  std::string explain_out;
+  auto* explain = app.add_subcommand("explain", "attribute each SIM's deviation from sixdof to implementation choices\n"
+                                                "  (atmosphere tables, gravity direction, constants, lag, integrator, trim):\n"
+                                                "  OUT/explain.csv and OUT/explain.h5 (docs/explain.md)\n"
+                                                "  examples: sixdof explain atmos-09 atmos-11 -o out\n"
+                                                "            sixdof explain --all -o out");
+  explain->add_option("cases", explain_ids, "case ids");
+  explain->add_flag("--all", explain_all, "every case (those without two tools' data are listed as skipped)");
+  explain->add_option("-o,--out", explain_out, "output directory")->required();
+  add_common(explain, false);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -133,6 +146,7 @@ int main(int argc, char** argv) {
     }
     if (*exp) return cmd_export(export_store, export_variant, export_out);
     if (*bench) return cmd_bench(opt, bench_json, bench_mc10k);
+    if (*explain) return cmd_explain(opt, explain_ids, explain_all, explain_out);
     if (*compare) return cmd_compare(opt, cmp_ids, cmp_all, cmp_results, cmp_out);
   } catch (const std::exception& e) {
     std::cerr << "sixdof: error: " << e.what() << "\n";

@@ -198,9 +198,10 @@ void require_deflate(const Ctx& c) {
     throw OutputError(c.api + ": the HDF5 library has no deflate encoder; cannot write '" + c.file.string() + "'");
 }
 
-void write_signal(const Ctx& c, hid_t group, const std::string& name, const std::string& units,
-                  const std::vector<double>& values) {
-  const std::string op = "writing dataset '/signals/" + name + "'";
+// One chunked, compressed float64 dataset `name` in `group`; `where` names it in errors.
+Handle write_f64_dataset(const Ctx& c, hid_t group, const std::string& name, const std::string& where,
+                         const std::vector<double>& values) {
+  const std::string op = "writing dataset '" + where + "'";
   const hsize_t n = values.size();
   const hsize_t dims[1] = {n};
   const hsize_t maxdims[1] = {H5S_UNLIMITED};
@@ -217,7 +218,14 @@ void write_signal(const Ctx& c, hid_t group, const std::string& name, const std:
                          op),
               H5Dclose);
   if (n > 0) c.check(H5Dwrite(dset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), op);
-  write_string_attribute(c, dset.get(), "units", units, "'/signals/" + name + "'");
+  return dset;
+}
+
+void write_signal(const Ctx& c, hid_t group, const std::string& name, const std::string& units,
+                  const std::vector<double>& values) {
+  const std::string where = "/signals/" + name;
+  Handle dset = write_f64_dataset(c, group, name, where, values);
+  write_string_attribute(c, dset.get(), "units", units, "'" + where + "'");
 }
 
 std::vector<double> read_signal(const Ctx& c, hid_t group, const std::string& name, std::string& units) {
@@ -404,6 +412,130 @@ RootAttributes read_root_attributes_h5(const std::filesystem::path& file) {
   RootAttributes out;
   for (const auto& n : names) out.emplace_back(n, read_string_attribute(c, root.get(), n, "the root group"));
   return out;
+}
+
+// ------------------------------------------------------------ groups of columns
+
+namespace {
+
+void write_text_dataset(const Ctx& c, hid_t group, const std::string& name, const std::string& where,
+                        const std::vector<std::string>& values) {
+  const std::string op = "writing dataset '" + where + "'";
+  const hsize_t dims[1] = {values.size()};
+  Handle type = utf8_vlen_string_type(c);
+  Handle space(c.check_id(H5Screate_simple(1, dims, nullptr), op), H5Sclose);
+  Handle lcpl = plist(c, H5P_LINK_CREATE, op.c_str());
+  c.check(H5Pset_char_encoding(lcpl.get(), H5T_CSET_UTF8), op);
+  Handle dset(c.check_id(H5Dcreate2(group, name.c_str(), type.get(), space.get(), lcpl.get(), H5P_DEFAULT, H5P_DEFAULT), op),
+              H5Dclose);
+  std::vector<const char*> p;
+  p.reserve(values.size());
+  for (const std::string& v : values) p.push_back(v.c_str());
+  if (!p.empty()) c.check(H5Dwrite(dset.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, p.data()), op);
+}
+
+}  // namespace
+
+void write_groups_h5(const std::filesystem::path& file, const RootAttributes& root_attributes,
+                     const std::vector<H5Group>& groups) {
+  quiet_hdf5();
+  const Ctx c{"write_groups_h5", file};
+  require_deflate(c);
+  std::set<std::string> paths;
+  for (const H5Group& g : groups) {
+    if (g.path.empty() || g.path.front() == '/' || g.path.back() == '/' || !paths.insert(g.path).second)
+      throw std::invalid_argument("write_groups_h5: group path '" + g.path + "' for '" + file.string() +
+                                  "' is empty, absolute, ends in '/' or repeats");
+    for (const H5Column& col : g.columns)
+      if (col.name.empty() || col.name.find('/') != std::string::npos)
+        throw std::invalid_argument("write_groups_h5: bad column name '" + col.name + "' in '" + g.path + "'");
+  }
+  Handle fcpl = plist(c, H5P_FILE_CREATE, "creating the file-creation property list");
+  c.check(H5Pset_attr_creation_order(fcpl.get(), H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED),
+          "enabling attribute creation order on the root group");
+  Handle fapl = file_access_plist(c, true);
+  std::vector<unsigned char> image;
+  {
+    Handle f(c.check_id(H5Fcreate(file.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get()), "creating the file"), H5Fclose);
+    {
+      Handle root(c.check_id(H5Gopen2(f.get(), "/", H5P_DEFAULT), "opening the root group"), H5Gclose);
+      for (const auto& [k, v] : root_attributes) write_string_attribute(c, root.get(), k, v, "the root group");
+    }
+    for (const H5Group& g : groups) {
+      const std::string op = "creating group '/" + g.path + "'";
+      Handle lcpl = plist(c, H5P_LINK_CREATE, op.c_str());
+      c.check(H5Pset_create_intermediate_group(lcpl.get(), 1), op);
+      c.check(H5Pset_char_encoding(lcpl.get(), H5T_CSET_UTF8), op);
+      Handle gcpl = plist(c, H5P_GROUP_CREATE, op.c_str());
+      c.check(H5Pset_link_creation_order(gcpl.get(), H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED), op);
+      Handle grp(c.check_id(H5Gcreate2(f.get(), g.path.c_str(), lcpl.get(), gcpl.get(), H5P_DEFAULT), op), H5Gclose);
+      for (const H5Column& col : g.columns) {
+        const std::string where = "/" + g.path + "/" + col.name;
+        if (col.is_text) {
+          write_text_dataset(c, grp.get(), col.name, where, col.text);
+        } else {
+          Handle d = write_f64_dataset(c, grp.get(), col.name, where, col.numbers);
+          if (!col.units.empty()) write_string_attribute(c, d.get(), "units", col.units, "'" + where + "'");
+        }
+      }
+    }
+    c.check(H5Fflush(f.get(), H5F_SCOPE_GLOBAL), "flushing the file");
+    const ssize_t size = H5Fget_file_image(f.get(), nullptr, 0);
+    if (size < 0) c.fail("sizing the file image");
+    image.resize(static_cast<std::size_t>(size));
+    if (H5Fget_file_image(f.get(), image.data(), image.size()) < 0) c.fail("copying the file image");
+    c.check(f.close(), "closing the file");
+  }
+  detail::write_file_atomically(file, image.data(), image.size(), "write_groups_h5");
+}
+
+H5Group read_group_h5(const std::filesystem::path& file, const std::string& path) {
+  quiet_hdf5();
+  const Ctx c{"read_group_h5", file};
+  Handle f = open_for_reading(c);
+  htri_t has = H5Lexists(f.get(), path.c_str(), H5P_DEFAULT);
+  if (has <= 0) throw OutputError(c.api + ": '" + file.string() + "' has no group '/" + path + "'");
+  Handle grp(c.check_id(H5Gopen2(f.get(), path.c_str(), H5P_DEFAULT), "opening '/" + path + "'"), H5Gclose);
+  H5G_info_t info;
+  c.check(H5Gget_info(grp.get(), &info), "listing '/" + path + "'");
+  const H5_index_t index = tracks_link_order(grp.get()) ? H5_INDEX_CRT_ORDER : H5_INDEX_NAME;
+  H5Group g;
+  g.path = path;
+  for (hsize_t i = 0; i < info.nlinks; ++i) {
+    const std::string op = "listing '/" + path + "'";
+    const ssize_t len = H5Lget_name_by_idx(grp.get(), ".", index, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
+    if (len < 0) c.fail(op);
+    std::string name(static_cast<std::size_t>(len) + 1, '\0');
+    if (H5Lget_name_by_idx(grp.get(), ".", index, H5_ITER_INC, i, name.data(), name.size(), H5P_DEFAULT) < 0) c.fail(op);
+    name.resize(static_cast<std::size_t>(len));
+    {
+      Handle obj(c.check_id(H5Oopen(grp.get(), name.c_str(), H5P_DEFAULT), op), H5Oclose);
+      if (H5Iget_type(obj.get()) != H5I_DATASET) continue;
+    }
+    const std::string rop = "reading '/" + path + "/" + name + "'";
+    Handle dset(c.check_id(H5Dopen2(grp.get(), name.c_str(), H5P_DEFAULT), rop), H5Dclose);
+    Handle ftype(c.check_id(H5Dget_type(dset.get()), rop), H5Tclose);
+    Handle space(c.check_id(H5Dget_space(dset.get()), rop), H5Sclose);
+    hsize_t n = 0;
+    if (H5Sget_simple_extent_ndims(space.get()) != 1) throw OutputError(c.api + ": " + rop + ": not 1-D");
+    H5Sget_simple_extent_dims(space.get(), &n, nullptr);
+    H5Column col;
+    col.name = name;
+    if (H5Tget_class(ftype.get()) == H5T_STRING) {
+      col.is_text = true;
+      Handle mtype = utf8_vlen_string_type(c);
+      std::vector<char*> p(n, nullptr);
+      if (n) c.check(H5Dread(dset.get(), mtype.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, p.data()), rop);
+      for (char* s : p) col.text.emplace_back(s ? s : "");
+      if (n) H5Dvlen_reclaim(mtype.get(), space.get(), H5P_DEFAULT, p.data());
+    } else {
+      col.numbers.resize(n);
+      if (n) c.check(H5Dread(dset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, col.numbers.data()), rop);
+      if (H5Aexists(dset.get(), "units") > 0) col.units = read_string_attribute(c, dset.get(), "units", "'" + rop + "'");
+    }
+    g.columns.push_back(std::move(col));
+  }
+  return g;
 }
 
 }  // namespace sixdof

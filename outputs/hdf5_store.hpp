@@ -53,6 +53,29 @@ TimeHistory read_time_history_h5(const std::filesystem::path& file);
 // The root string attributes, in creation order when tracked.
 RootAttributes read_root_attributes_h5(const std::filesystem::path& file);
 
+// Groups of 1-D columns in one file (the explain store, docs/explain.md):
+//   /<path>/<column>   float64 (chunked, compressed; attribute units when
+//                      given) or UTF-8 variable-length strings
+// Paths are relative ("table", "series/atmos-09/02/altitudeMsl_ft");
+// intermediate groups are created. Same in-memory build and atomic write as
+// write_time_history_h5; std::invalid_argument for an empty, absolute or
+// repeated path or a column name with '/'; OutputError on HDF5/disk failure.
+struct H5Column {
+  std::string name;
+  bool is_text = false;
+  std::vector<std::string> text;
+  std::vector<double> numbers;
+  std::string units;
+};
+struct H5Group {
+  std::string path;
+  std::vector<H5Column> columns;
+};
+void write_groups_h5(const std::filesystem::path& file, const RootAttributes& root_attributes,
+                     const std::vector<H5Group>& groups);
+// The datasets directly in /<path>, in creation order. OutputError if absent.
+H5Group read_group_h5(const std::filesystem::path& file, const std::string& path);
+
 namespace detail {
 // The complete HDF5 file image write_time_history_h5 would write; `label`
 // names the file in error messages. Same exceptions as the writer, minus

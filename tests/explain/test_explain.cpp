@@ -161,6 +161,9 @@ TEST_F(ExplainPaper, Case9TablesAndLateForces) {
     EXPECT_TRUE(contains(f2->explanation, "atmosphere table, 1000 m then 500 m breakpoints")) << f2->explanation;
     EXPECT_TRUE(contains(f2->explanation, "recording lag 0.01 s")) << f2->explanation;
   }
+  // Control: the tools that agree with sixdof's equations are not given a table.
+  for (const char* other : {"04", "05", "06"})
+    EXPECT_FALSE(contains(find_sim(e, other)->summary, "atmosphere table")) << other << ": " << find_sim(e, other)->summary;
   // The per-SIM summaries lead with the table (it explains most signals).
   EXPECT_EQ(find_sim(e, "01")->summary.rfind("atmosphere table, 1000 m breakpoints (", 0), 0u) << find_sim(e, "01")->summary;
   EXPECT_EQ(find_sim(e, "02")->summary.rfind("atmosphere table, 1000 m then 500 m breakpoints (", 0), 0u)
@@ -168,17 +171,34 @@ TEST_F(ExplainPaper, Case9TablesAndLateForces) {
 }
 
 // Case 11: SIM 2's gravity vector lies along the geocentric radius (0.18 deg
-// from the J2 vector at Kitty Hawk), which rolls its trim solution. The roll
-// and the trajectory it steers are set by the trim, so the first 30 s of the
-// 180 s case carry the signature (and keep the test short).
-TEST_F(ExplainPaper, Case11GeocentricGravityRollsTheTrim) {
+// from the J2 vector at Kitty Hawk), which rolls its trim solution; SIM 2
+// also trims to zero inertial body rate. The trim fixes the whole flight, so
+// the first 30 s of the 180 s case carry the signature (and keep the test
+// short). sixdof's trim holds the wings level, so SIM 2's -0.17 deg roll at
+// t0 itself is not reproduced (docs/explain.md); the signals the deflected
+// gravity steers are.
+TEST_F(ExplainPaper, Case11GeocentricGravityAndZeroRateTrim) {
   const sweeps::CaseExplanation e = explain("atmos-11", 30.0);
   ASSERT_TRUE(e.explained) << e.note;
-  const auto* roll = find(e, "02", "eulerAngle_deg_Roll");
-  ASSERT_NE(roll, nullptr);
-  EXPECT_TRUE(roll->named) << roll->explanation;
-  EXPECT_TRUE(contains(roll->explanation, "gravity along geocentric radius")) << roll->explanation;
-  EXPECT_TRUE(contains(find_sim(e, "02")->summary, "gravity along geocentric radius")) << find_sim(e, "02")->summary;
+  const auto* sim2 = find_sim(e, "02");
+  ASSERT_NE(sim2, nullptr);
+  EXPECT_TRUE(contains(sim2->summary, "gravity along geocentric radius")) << sim2->summary;
+  std::size_t named = 0;
+  std::string list;
+  for (const auto& sig : sim2->signals)
+    if (sig.named && contains(sig.explanation, "gravity along geocentric radius")) {
+      ++named;
+      list += sig.signal + " ";
+    }
+  // At least three independent signals (the rule names a combination only
+  // where it removes half of the deviation's RMS).
+  EXPECT_GE(named, 3u) << sim2->summary << "\nnamed: " << list;
+  // Control: the tools that used the full J2 vector are not given it.
+  for (const char* other : {"04", "05"}) {
+    const auto* s = find_sim(e, other);
+    ASSERT_NE(s, nullptr);
+    EXPECT_FALSE(contains(s->summary, "gravity along geocentric radius")) << other << ": " << s->summary;
+  }
 }
 
 }  // namespace

@@ -137,7 +137,7 @@ int cmd_explain(const CommonOptions& opt, const std::vector<std::string>& ids, b
   for (const Scenario* s : scenarios) {
     sweeps::CaseExplanation e;
     if (s->orbital) {
-      e = sweeps::skipped_case(s->id, "orbital: the reference holds one tool's states only (JEOD), no inter-tool difference");
+      e = sweeps::skipped_case(s->id, "orbital: only one tool's end states (JEOD regression runs), no SIM time histories: no inter-tool difference to explain");
     } else if (!s->runnable) {
       e = sweeps::skipped_case(s->id, "not runnable: " + s->not_runnable_reason);
     } else {

@@ -12,7 +12,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "core/scenario/aircraft_definition.hpp"
 #include "core/scenario/run.hpp"
 #include "reference/comparison.hpp"
 #include "sweeps/variant_options.hpp"
@@ -570,9 +569,10 @@ CaseExplanation explain_case(const Scenario& scenario, const std::vector<std::pa
       for (const auto& [words, n] : counts) ranked.emplace_back(n, words);
       std::stable_sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
       std::ostringstream s;
-      for (const auto& [n, words] : ranked) s << (s.tellp() > 0 ? "; " : "") << words << " (" << n << " signals)";
-      if (unexplained) s << (s.tellp() > 0 ? "; " : "") << "not explained (" << unexplained << " signals)";
-      if (insignificant) s << (s.tellp() > 0 ? "; " : "") << "no significant difference (" << insignificant << " signals)";
+      auto signals = [](std::size_t n) { return " (" + std::to_string(n) + (n == 1 ? " signal)" : " signals)"); };
+      for (const auto& [n, words] : ranked) s << (s.tellp() > 0 ? "; " : "") << words << signals(n);
+      if (unexplained) s << (s.tellp() > 0 ? "; " : "") << "not explained" << signals(unexplained);
+      if (insignificant) s << (s.tellp() > 0 ? "; " : "") << "no significant difference" << signals(insignificant);
       se.summary = s.str();
     }
     out.sims.push_back(std::move(se));

@@ -428,7 +428,6 @@ CaseExplanation explain_case(const Scenario& scenario, const std::vector<std::pa
       Work w{std::move(a), {}, {}, false};
       w.best = attribute(w.a.d, std::vector<double>(w.a.d.size(), 0.0));
       w.significant = w.best.rms_deviation > w.a.noise_floor;
-      sw.open = sw.open || w.significant;
       sw.ws.push_back(std::move(w));
     }
     sw.open = std::any_of(sw.ws.begin(), sw.ws.end(), [](const Work& w) { return w.significant; });

@@ -116,9 +116,9 @@ struct ExplainOptions {
 // Runs the baseline (sixdof's defaults: RK4 at the case's step, US 1976
 // equations, full J2 gravity vector, SI constants, hold-local-level trim, no
 // lag), every candidate choice and the greedy combinations (in parallel,
-// oneTBB) and attributes every SIM's deviation. A failed baseline gives
-// explained = false with the run's status as the note; a failed candidate
-// run is left out of the attribution. Model-file errors propagate.
+// oneTBB) and attributes every SIM's deviation. A failed baseline (model
+// file, trim, numerics) gives explained = false with the reason as the note;
+// a failed or non-combinable candidate run is left out of the attribution.
 CaseExplanation explain_case(const Scenario& scenario, const std::vector<std::pair<std::string, TimeHistory>>& sims,
                              const std::filesystem::path& data_dir, const ExplainOptions& options = {});
 

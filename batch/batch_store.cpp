@@ -376,7 +376,9 @@ BatchStore BatchStore::create(const std::filesystem::path& file, const StoreHead
     for (std::size_t j = 0; j < h.dispersion_parameters.size(); ++j) {
       std::vector<double> delta(n);
       for (std::size_t i = 0; i < n; ++i) delta[i] = variants[i].deltas.at(j);
-      numbers(h.dispersion_parameters[j].c_str(), H5T_NATIVE_DOUBLE, delta, nullptr);
+      // In the "dispersed" group, where read_variants and the docs look for them.
+      Id d = create_preallocated(api, disp.get(), h.dispersion_parameters[j].c_str(), H5T_NATIVE_DOUBLE, dn, nullptr);
+      write_whole(api, d.get(), H5T_NATIVE_DOUBLE, delta, h.dispersion_parameters[j]);
     }
 
     Id cg = api.group(results.get(), "cases");

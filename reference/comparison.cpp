@@ -52,26 +52,28 @@ struct Member {
   double interval;
 };
 
-SignalComparison compare_signal(const std::string& signal, const std::vector<Member>& members,
-                                const TimeHistory& ours, long ours_col, double ours_interval) {
-  SignalComparison sc;
-  sc.signal = signal;
+// The family of one signal on its grid (docs/comparison.md §2-4): what
+// compare_signal judges against and what the report plots.
+FamilySeries family_on_grid(const std::string& signal, const std::vector<Member>& members, double& coarse) {
+  FamilySeries f;
+  f.signal = signal;
   {
     const TimeHistory& first = *members.front().th;
     const auto c = static_cast<std::size_t>(members.front().col);
-    sc.unit = c < first.units.size() && !first.units[c].empty() ? first.units[c]
-                                                                 : unit_from_name(signal);
+    f.unit = c < first.units.size() && !first.units[c].empty() ? first.units[c] : unit_from_name(signal);
   }
-  sc.family_spread = sc.floor = sc.tolerance = sc.nearest_dev = sc.t_at_spread = kNaN;
-  sc.grid_points = sc.uncovered = 0;
-  const double period = wrap_period(sc.unit);
+  const double period = wrap_period(f.unit);
   const std::size_t n = members.size();
-  for (const Member& m : members) sc.sims.push_back({*m.sim, kNaN, kNaN, true, kNaN});
+  for (const Member& m : members) f.sims.push_back(*m.sim);
+  f.values.resize(n);
+  f.stamps.resize(n);
+  f.agreeing.assign(n, true);
+  f.dev_from_median.assign(n, 0.0);
 
   // Comparison grid: the time stamps of the coarsest record (lowest SIM number
   // among equally coarse ones, so the grid carries clean stamps), kept where
   // every SIM has a sample within half the coarsest interval.
-  double coarse = 0.0;
+  coarse = 0.0;
   for (const Member& m : members) coarse = std::max(coarse, m.interval);
   std::size_t ref = 0;
   while (members[ref].interval < coarse * (1.0 - 1e-3)) ++ref;
@@ -81,19 +83,62 @@ SignalComparison compare_signal(const std::string& signal, const std::vector<Mem
   for (std::size_t j = 0; j < n; ++j)
     idx[j] = nearest_indices(ref_t, members[j].th->time_s, max_gap);
 
-  std::vector<double> grid_t;
-  std::vector<std::vector<double>> x(n), xt(n);  // value and own time stamp of SIM j on the grid
+  auto& x = f.values;
   for (std::size_t g = 0; g < ref_t.size(); ++g) {
     bool all = true;
     for (std::size_t j = 0; j < n && all; ++j) all = idx[j][g] >= 0;
     if (!all) continue;
-    grid_t.push_back(ref_t[g]);
+    f.time_s.push_back(ref_t[g]);
     for (std::size_t j = 0; j < n; ++j) {
       const auto i = static_cast<std::size_t>(idx[j][g]);
       x[j].push_back(members[j].th->columns[members[j].col][i]);
-      xt[j].push_back(members[j].th->time_s[i]);
+      f.stamps[j].push_back(members[j].th->time_s[i]);
     }
   }
+  const std::size_t G = f.time_s.size();
+  if (G == 0) return f;
+
+  // Pointwise median; angles are first unwrapped next to SIM 0's value so
+  // that 179.9 and -179.9 have a median near 180, not near 0.
+  f.median.resize(G);
+  std::vector<double> column(n);
+  for (std::size_t g = 0; g < G; ++g) {
+    for (std::size_t j = 0; j < n; ++j)
+      column[j] = period > 0 ? x[0][g] + difference(x[j][g], x[0][g], period) : x[j][g];
+    f.median[g] = median(column);
+  }
+  double max_med = 0.0;
+  for (std::size_t g = 0; g < G; ++g) max_med = std::max(max_med, std::abs(f.median[g]));
+  for (std::size_t j = 0; j < n; ++j)
+    for (std::size_t g = 0; g < G; ++g)
+      f.dev_from_median[j] = std::max(f.dev_from_median[j], std::abs(difference(x[j][g], f.median[g], period)));
+
+  // Outlier rule. The floor here comes from the median series because the
+  // agreeing set (which defines F proper) is not known yet.
+  if (n >= 3) {
+    const double typical = median(f.dev_from_median);
+    const double floor_med = resolution_floor(max_med);
+    for (std::size_t j = 0; j < n; ++j)
+      f.agreeing[j] = !(f.dev_from_median[j] > kOutlierFactor * typical && f.dev_from_median[j] > floor_med);
+  }
+  return f;
+}
+
+SignalComparison compare_signal(const std::string& signal, const std::vector<Member>& members,
+                                const TimeHistory& ours, long ours_col, double ours_interval) {
+  double coarse = 0.0;
+  const FamilySeries fam = family_on_grid(signal, members, coarse);
+  SignalComparison sc;
+  sc.signal = signal;
+  sc.unit = fam.unit;
+  sc.family_spread = sc.floor = sc.tolerance = sc.nearest_dev = sc.t_at_spread = kNaN;
+  sc.grid_points = sc.uncovered = 0;
+  const double period = wrap_period(sc.unit);
+  const std::size_t n = members.size();
+  for (const Member& m : members) sc.sims.push_back({*m.sim, kNaN, kNaN, true, kNaN});
+  const std::vector<double>& grid_t = fam.time_s;
+  const auto& x = fam.values;
+  const auto& xt = fam.stamps;
   const std::size_t G = grid_t.size();
   sc.grid_points = G;
   if (G == 0) {
@@ -101,32 +146,9 @@ SignalComparison compare_signal(const std::string& signal, const std::vector<Mem
                               : SignalComparison::Verdict::NoFamily;
     return sc;
   }
-
-  // Pointwise median; angles are first unwrapped next to SIM 0's value so
-  // that 179.9 and -179.9 have a median near 180, not near 0.
-  std::vector<double> med(G);
-  std::vector<double> column(n);
-  for (std::size_t g = 0; g < G; ++g) {
-    for (std::size_t j = 0; j < n; ++j)
-      column[j] = period > 0 ? x[0][g] + difference(x[j][g], x[0][g], period) : x[j][g];
-    med[g] = median(column);
-  }
-  std::vector<double> D(n, 0.0);
-  double max_med = 0.0;
-  for (std::size_t g = 0; g < G; ++g) max_med = std::max(max_med, std::abs(med[g]));
   for (std::size_t j = 0; j < n; ++j) {
-    for (std::size_t g = 0; g < G; ++g)
-      D[j] = std::max(D[j], std::abs(difference(x[j][g], med[g], period)));
-    sc.sims[j].dev_from_median = D[j];
-  }
-
-  // Outlier rule. The floor here comes from the median series because the
-  // agreeing set (which defines F proper) is not known yet.
-  if (n >= 3) {
-    const double typical = median(D);
-    const double floor_med = kRelativeFloor * max_med + kAbsoluteFloor;
-    for (std::size_t j = 0; j < n; ++j)
-      sc.sims[j].agreeing = !(D[j] > kOutlierFactor * typical && D[j] > floor_med);
+    sc.sims[j].dev_from_median = fam.dev_from_median[j];
+    sc.sims[j].agreeing = fam.agreeing[j];
   }
   std::vector<std::size_t> agree;
   for (std::size_t j = 0; j < n; ++j)
@@ -135,7 +157,7 @@ SignalComparison compare_signal(const std::string& signal, const std::vector<Mem
   double max_x = 0.0;
   for (std::size_t j : agree)
     for (double v : x[j]) max_x = std::max(max_x, std::abs(v));
-  sc.floor = kRelativeFloor * max_x + kAbsoluteFloor;
+  sc.floor = resolution_floor(max_x);
 
   const bool family = agree.size() >= 2;
   if (family) {
@@ -208,6 +230,31 @@ SignalComparison compare_signal(const std::string& signal, const std::vector<Mem
   return sc;
 }
 
+struct SortedSim {
+  const std::string* sim;
+  const TimeHistory* th;
+  double interval;
+};
+
+// The SIM records sorted by SIM number, checked, with their record intervals.
+std::vector<SortedSim> sort_sims(const std::string& label,
+                                 const std::vector<std::pair<std::string, TimeHistory>>& sims) {
+  std::vector<SortedSim> sorted;
+  for (const auto& s : sims) {
+    check_history(s.second, label + " SIM " + s.first);
+    sorted.push_back({&s.first, &s.second, record_interval(s.second.time_s)});
+  }
+  std::stable_sort(sorted.begin(), sorted.end(), [](const SortedSim& a, const SortedSim& b) { return *a.sim < *b.sim; });
+  return sorted;
+}
+
+std::vector<Member> members_of(const std::string& name, const std::vector<SortedSim>& sorted) {
+  std::vector<Member> members;
+  for (const SortedSim& s : sorted)
+    if (const long col = s.th->find(name); col >= 0) members.push_back({s.sim, s.th, col, s.interval});
+  return members;
+}
+
 std::string number(double v) {
   if (std::isnan(v)) return {};
   char buf[64];
@@ -235,6 +282,8 @@ std::string sci(double v, int width) {
 }
 
 }  // namespace
+
+double resolution_floor(double max_abs) { return kRelativeFloor * max_abs + kAbsoluteFloor; }
 
 double wrap_period(std::string_view unit) {
   if (unit == "deg") return 360.0;
@@ -310,34 +359,36 @@ CaseComparison compare_case(const std::string& case_id, const TimeHistory& ours,
   if (sims.empty()) return cc;
 
   check_history(ours, "case " + case_id + " ours");
-  std::vector<const std::pair<std::string, TimeHistory>*> sorted;
-  for (const auto& s : sims) {
-    check_history(s.second, "case " + case_id + " SIM " + s.first);
-    sorted.push_back(&s);
-  }
-  std::stable_sort(sorted.begin(), sorted.end(),
-                   [](const auto* a, const auto* b) { return a->first < b->first; });
-  std::vector<double> interval;
-  for (const auto* s : sorted) {
-    cc.sim_ids.push_back(s->first);
-    interval.push_back(record_interval(s->second.time_s));
-  }
+  const std::vector<SortedSim> sorted = sort_sims("case " + case_id, sims);
+  for (const SortedSim& s : sorted) cc.sim_ids.push_back(*s.sim);
 
   std::vector<std::string> signals;
-  for (const auto* s : sorted)
-    for (const std::string& name : s->second.names)
+  for (const SortedSim& s : sorted)
+    for (const std::string& name : s.th->names)
       if (std::find(signals.begin(), signals.end(), name) == signals.end())
         signals.push_back(name);
 
   const double ours_interval = record_interval(ours.time_s);
   for (const std::string& name : signals) {
-    std::vector<Member> members;
-    for (std::size_t j = 0; j < sorted.size(); ++j)
-      if (const long col = sorted[j]->second.find(name); col >= 0)
-        members.push_back({&sorted[j]->first, &sorted[j]->second, col, interval[j]});
-    cc.signals.push_back(compare_signal(name, members, ours, ours.find(name), ours_interval));
+    cc.signals.push_back(compare_signal(name, members_of(name, sorted), ours, ours.find(name), ours_interval));
   }
   return cc;
+}
+
+FamilySeries family_series(const std::string& signal,
+                           const std::vector<std::pair<std::string, TimeHistory>>& sims) {
+  const std::vector<SortedSim> sorted = sort_sims("signal " + signal, sims);
+  const std::vector<Member> members = members_of(signal, sorted);
+  if (members.empty()) {
+    FamilySeries f;
+    f.signal = signal;
+    f.unit = unit_from_name(signal);
+    return f;
+  }
+  double coarse = 0.0;
+  FamilySeries f = family_on_grid(signal, members, coarse);
+  f.grid_interval_s = coarse;
+  return f;
 }
 
 void write_summary_csv(std::ostream& out, const std::vector<CaseComparison>& cases) {

@@ -48,6 +48,11 @@ std::optional<double> sample_at(const TimeHistory& th, long col, double t, doubl
 
 // ---- comparison -----------------------------------------------------------
 
+// The numerical resolution floor F of docs/comparison.md §4.5 for values of
+// magnitude up to max_abs: 1e-9 * max_abs + 1e-12 (print precision of the
+// SIM files, double arithmetic over a run; the absolute part for ~0 signals).
+double resolution_floor(double max_abs);
+
 struct SimDeviation {
   std::string sim;            // "01".."06"
   double max_abs_dev;         // max over the grid of |ours - SIM|; NaN if ours lacks the signal
@@ -97,6 +102,23 @@ struct CaseComparison {
 // column length differs from its time column.
 CaseComparison compare_case(const std::string& case_id, const TimeHistory& ours,
                             const std::vector<std::pair<std::string, TimeHistory>>& sims);
+
+// The family of one signal on its comparison grid (docs/comparison.md §2-4),
+// as compare_case sees it; the report plots it. Empty time_s if no SIM
+// publishes the signal or the SIMs share no grid time.
+struct FamilySeries {
+  std::string signal, unit;
+  double grid_interval_s = 0.0;               // Δ, the coarsest record interval
+  std::vector<double> time_s;                 // the grid G
+  std::vector<std::string> sims;              // SIMs publishing the signal, by number
+  std::vector<std::vector<double>> values;    // values[j][g] = SIM j at grid time g
+  std::vector<std::vector<double>> stamps;    // the SIM's own time stamp of that sample
+  std::vector<double> median;                 // pointwise median m(t_g): the consensus
+  std::vector<bool> agreeing;                 // passed the outlier rule (in the family)
+  std::vector<double> dev_from_median;        // D_j
+};
+FamilySeries family_series(const std::string& signal,
+                           const std::vector<std::pair<std::string, TimeHistory>>& sims);
 
 // One row per (case, signal, SIM); a case without reference gets one row with
 // verdict "no reference". Columns (documented in docs/comparison.md):

@@ -1,3 +1,3 @@
-add_library(sixdof_sweeps STATIC variant_options.cpp variant_spec.cpp)
+add_library(sixdof_sweeps STATIC variant_options.cpp variant_spec.cpp sensitivity.cpp)
 target_include_directories(sixdof_sweeps PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(sixdof_sweeps PUBLIC sixdof_core sixdof_reference PRIVATE PkgConfig::TOMLPP)

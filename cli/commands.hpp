@@ -53,6 +53,24 @@ struct BatchCommandOptions {
 };
 int cmd_batch(const CommonOptions& opt, const BatchCommandOptions& b);
 int cmd_export(const std::string& store, std::size_t variant, const std::string& out);
+// sensitivity: variance shares of a Monte-Carlo store (docs/report.md).
+struct SensitivityCommandOptions {
+  std::string store;
+  std::vector<double> times;         // empty: 1/4, 1/2, 3/4 and the end of each record
+  std::vector<std::string> signals;  // empty: every signal
+  std::optional<std::string> out;    // default <store>.sensitivity.csv
+  std::size_t resamples = 200;       // bootstrap resamples
+  bool quiet = false;
+};
+int cmd_sensitivity(const SensitivityCommandOptions& s);
+// report: OUT/index.html from check directories, batch stores, explain tables.
+struct ReportCommandOptions {
+  std::vector<std::string> inputs;
+  std::string out_dir;
+  std::vector<std::string> signals;  // empty: the default selection (docs/report.md)
+  std::size_t resamples = 200;
+};
+int cmd_report(const CommonOptions& opt, const ReportCommandOptions& r);
 // The standard performance workloads; --mc10k adds the 10,000-sample Monte-Carlo.
 int cmd_bench(const CommonOptions& opt, bool json, bool with_mc10k);
 

@@ -114,6 +114,24 @@ int main(int argc, char** argv) {
   bench->add_flag("--mc10k", bench_mc10k, "also the 10,000-sample Monte-Carlo of case 9 (about a minute)");
   add_common(bench, false);
 
+  SensitivityCommandOptions sens_opt;
+  auto* sens = app.add_subcommand("sensitivity", "share of variance of each output due to each dispersed input of a Monte-Carlo store\n"
+                                                 "  example: sixdof sensitivity mc.h5 --times 10,20,30");
+  sens->add_option("store", sens_opt.store, "finished Monte-Carlo store (sixdof mc)")->required();
+  sens->add_option("--times", sens_opt.times, "record times [s] (default: 1/4, 1/2, 3/4 and the end)")->delimiter(',');
+  sens->add_option("--signals", sens_opt.signals, "signals (default: all)")->delimiter(',');
+  sens->add_option("-o,--out", sens_opt.out, "CSV (default: <store>.sensitivity.csv)");
+  sens->add_option("--resamples", sens_opt.resamples, "bootstrap resamples for the intervals")->capture_default_str();
+  sens->add_flag("-q,--quiet", sens_opt.quiet, "no table");
+  ReportCommandOptions report_opt;
+  auto* report = app.add_subcommand("report", "self-contained HTML report (OUT/index.html) of check outputs, batch stores, explain tables\n"
+                                              "  example: sixdof report out/ mc.h5 explain/ -o report/");
+  report->add_option("inputs", report_opt.inputs, "check -o directories, batch stores (.h5), explain directories or CSVs")->required();
+  report->add_option("-o,--out", report_opt.out_dir, "output directory")->required();
+  report->add_option("--signals", report_opt.signals, "signals to plot (default: docs/report.md)")->delimiter(',');
+  report->add_option("--resamples", report_opt.resamples, "bootstrap resamples for the sensitivity bars")->capture_default_str();
+  add_common(report, false);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -133,6 +151,8 @@ int main(int argc, char** argv) {
     }
     if (*exp) return cmd_export(export_store, export_variant, export_out);
     if (*bench) return cmd_bench(opt, bench_json, bench_mc10k);
+    if (*sens) return cmd_sensitivity(sens_opt);
+    if (*report) return cmd_report(opt, report_opt);
     if (*compare) return cmd_compare(opt, cmp_ids, cmp_all, cmp_results, cmp_out);
   } catch (const std::exception& e) {
     std::cerr << "sixdof: error: " << e.what() << "\n";

@@ -3,6 +3,7 @@
 add_library(sixdof_outputs STATIC
   nesc_csv_writer.cpp
   hdf5_store.cpp
+  html_report.cpp
 )
 target_include_directories(sixdof_outputs PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_features(sixdof_outputs PUBLIC cxx_std_20)

@@ -241,7 +241,10 @@ TEST(Report, RendersInHeadlessChromium) {
   const std::string flags = " --headless --no-sandbox --disable-gpu --no-first-run --disable-background-networking "
                             "--disable-component-update --disable-sync --user-data-dir=" +
                             (dir / "chrome-profile").string() + " --virtual-time-budget=10000";
-  o = run(std::string(chromium) + flags + " --dump-dom file://" + index.string() + " 2>/dev/null");
+  // One browser start does both: the DOM after the script ran (stdout) and a screenshot.
+  const fs::path png = dir / "report.png";
+  o = run(std::string(chromium) + flags + " --window-size=1400,3000 --screenshot=" + png.string() + " --dump-dom file://" +
+          index.string());
   ASSERT_EQ(o.exit_code, 0) << o.output;
   const std::string& dom = o.output;
   // The page's own error box: no script error and no console.error.
@@ -270,10 +273,7 @@ TEST(Report, RendersInHeadlessChromium) {
   }
   EXPECT_EQ(sections, 5u);  // atmos-01, -09, -11, atmos-99 (table only), the MC store's case
 
-  const fs::path png = dir / "report.png";
-  o = run(std::string(chromium) + flags + " --window-size=1400,3000 --screenshot=" + png.string() + " file://" +
-          index.string());
-  ASSERT_TRUE(fs::exists(png)) << o.output;
+  ASSERT_TRUE(fs::exists(png)) << o.output.substr(0, 2000);
   EXPECT_GT(fs::file_size(png), 50'000u);  // a blank 1400x3000 page compresses to a few KB
   if (const char* keep = std::getenv("SIXDOF_KEEP_REPORT_TEST")) {
     fs::copy_file(png, fs::path(keep) / "report.png", fs::copy_options::overwrite_existing);

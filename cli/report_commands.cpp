@@ -232,8 +232,8 @@ std::string attribute(const RootAttributes& a, const std::string& key) {
 
 // The signals plotted per case: this list, in this order, where the case
 // records them (altitude, speed, position, attitude, body rates; the
-// orbital cases record SI names), plus any signal the explanation table
-// names for the case; a case that records none of them gets its first six.
+// orbital cases record SI names), plus up to four signals the explanation
+// table explains for the case; a case that records none gets its first six.
 const std::vector<std::string> kDefaultSignals{
     "altitudeMsl_ft", "trueAirspeed_nmi_h", "latitude_deg", "longitude_deg",
     "eulerAngle_deg_Roll", "eulerAngle_deg_Pitch", "eulerAngle_deg_Yaw",
@@ -251,11 +251,39 @@ std::vector<std::string> plotted_signals(const std::vector<std::string>& availab
       out.push_back(s);
   };
   for (const std::string& s : wanted.empty() ? kDefaultSignals : wanted) add(s);
-  for (const Explanation& e : explanations)
-    if (e.case_id == case_id) add(e.signal);
+  // Explained signals: for each distinct explanation of the case, the signal
+  // it explains best (highest fraction), at most kExplainedPlots of them,
+  // so each cause is seen once without plotting every signal.
+  constexpr std::size_t kExplainedPlots = 4;
+  std::map<std::string, std::pair<double, std::string>> best;  // explanation -> (fraction, signal)
+  std::vector<std::string> causes;                              // in order of first appearance
+  for (const Explanation& e : explanations) {
+    if (e.case_id != case_id || e.signal == "all" || e.explanation == "not explained" ||
+        e.explanation == "no significant difference")
+      continue;
+    char* end = nullptr;
+    const double f = std::strtod(e.fraction_explained.c_str(), &end);
+    const double frac = end && *end == '\0' && !e.fraction_explained.empty() ? f : 0.0;
+    auto [it, fresh] = best.try_emplace(e.explanation, frac, e.signal);
+    if (fresh) causes.push_back(e.explanation);
+    else if (frac > it->second.first) it->second = {frac, e.signal};
+  }
+  for (std::size_t k = 0, added = 0; k < causes.size() && added < kExplainedPlots; ++k) {
+    const std::size_t before = out.size();
+    add(best[causes[k]].second);
+    added += out.size() > before;
+  }
   if (out.empty() && wanted.empty())
     for (std::size_t k = 0; k < std::min<std::size_t>(6, available.size()); ++k) add(available[k]);
   return out;
+}
+
+// A number of the explanation table to 4 significant digits (the CSV keeps
+// round-trip digits); anything else as written.
+std::string readable(const std::string& cell) {
+  char* end = nullptr;
+  const double v = std::strtod(cell.c_str(), &end);
+  return !cell.empty() && end && *end == '\0' ? fmt(v, 4) : cell;
 }
 
 report::Table explanation_table(const std::vector<Explanation>& rows, const std::string& case_id) {
@@ -263,7 +291,7 @@ report::Table explanation_table(const std::vector<Explanation>& rows, const std:
   t.caption = "Explanation of each SIM's deviation from sixdof's baseline (sixdof explain)";
   t.header = {"SIM", "signal", "explanation", "fraction explained", "residual"};
   for (const Explanation& e : rows)
-    if (e.case_id == case_id) t.rows.push_back({e.sim, e.signal, e.explanation, e.fraction_explained, e.residual});
+    if (e.case_id == case_id) t.rows.push_back({e.sim, e.signal, e.explanation, readable(e.fraction_explained), readable(e.residual)});
   return t;
 }
 

@@ -268,7 +268,9 @@ constexpr const char* kScript = R"JS(
   var G = 10000, L = 78, T = 12, W = 570, H = 204;
   function setup(svg) {
     var x0 = +svg.dataset.x0, x1 = +svg.dataset.x1, y0 = +svg.dataset.y0, y1 = +svg.dataset.y1;
-    var area = svg.querySelector('svg.area'), axes = svg.querySelector('g.axes');
+    // The frame rectangle gives the plot area on screen (a nested svg's own
+    // bounding box is that of its content, which grows when zoomed in).
+    var area = svg.querySelector('svg.area'), axes = svg.querySelector('g.axes'), frame = svg.querySelector('rect.frame');
     var vb = [0, 0, G, G];
     function draw() {
       area.setAttribute('viewBox', vb.join(' '));
@@ -290,7 +292,7 @@ constexpr const char* kScript = R"JS(
       axes.appendChild(el('text', { 'class': 'axlab', x: 12, y: T + H / 2, 'text-anchor': 'middle', transform: 'rotate(-90 12 ' + (T + H / 2) + ')' }, svg.dataset.ylabel));
     }
     function frac(ev) {
-      var r = area.getBoundingClientRect();
+      var r = frame.getBoundingClientRect();
       return [Math.min(1, Math.max(0, (ev.clientX - r.left) / r.width)), Math.min(1, Math.max(0, (ev.clientY - r.top) / r.height))];
     }
     svg.addEventListener('wheel', function (ev) {
@@ -305,7 +307,7 @@ constexpr const char* kScript = R"JS(
     window.addEventListener('mouseup', function () { drag = null; });
     window.addEventListener('mousemove', function (ev) {
       if (!drag) return;
-      var r = area.getBoundingClientRect();
+      var r = frame.getBoundingClientRect();
       vb[0] = drag[2] - (ev.clientX - drag[0]) / r.width * vb[2];
       vb[1] = drag[3] - (ev.clientY - drag[1]) / r.height * vb[3];
       draw();
@@ -320,6 +322,29 @@ constexpr const char* kScript = R"JS(
   var bars = document.querySelectorAll('svg.bars');
   for (var j = 0; j < bars.length; ++j) bars[j].setAttribute('data-rendered', bars[j].querySelector('rect.bar') ? '1' : 'empty');
   document.body.setAttribute('data-plots', String(plots.length + bars.length));
+  // index.html#selftest: drive the first plot's zoom, pan and reset with
+  // synthetic events and record the outcome (for the browser test).
+  if (location.hash === '#selftest' && plots.length) {
+    var p = plots[0], a = p.querySelector('svg.area'), r = p.querySelector('rect.frame').getBoundingClientRect(), steps = [];
+    // Mouse coordinates are whole pixels: the expected views follow from them.
+    var cx = Math.round(r.left + r.width / 2), cy = Math.round(r.top + r.height / 2), dx = Math.round(r.width / 10);
+    var fx = (cx - r.left) / r.width, fy = (cy - r.top) / r.height;
+    var at = { clientX: cx, clientY: cy, bubbles: true, cancelable: true };
+    function box() { return a.getAttribute('viewBox').split(' ').map(Number); }
+    function near(b, want) { return b.every(function (v, i) { return Math.abs(v - want[i]) < 1e-6 * G; }); }
+    function tickText() { return Array.prototype.map.call(p.querySelectorAll('text.tick'), function (t) { return t.textContent; }).join('|'); }
+    var before = tickText();
+    p.dispatchEvent(new WheelEvent('wheel', Object.assign({ deltaY: -100 }, at)));  // zoom in by 1/0.8 at the cursor
+    steps.push(near(box(), [fx * 2000, fy * 2000, 8000, 8000]) ? 'zoom' : 'zoom-failed:' + box());
+    steps.push(tickText() !== before ? 'axes' : 'axes-failed');
+    p.dispatchEvent(new MouseEvent('mousedown', at));  // drag right by about a tenth of the width
+    window.dispatchEvent(new MouseEvent('mousemove', Object.assign({}, at, { clientX: cx + dx })));
+    window.dispatchEvent(new MouseEvent('mouseup', at));
+    steps.push(near(box(), [fx * 2000 - dx / r.width * 8000, fy * 2000, 8000, 8000]) ? 'pan' : 'pan-failed:' + box());
+    p.dispatchEvent(new MouseEvent('dblclick', at));
+    steps.push(near(box(), [0, 0, G, G]) ? 'reset' : 'reset-failed:' + box());
+    document.body.setAttribute('data-selftest', steps.join(' '));
+  }
 })();
 )JS";
 

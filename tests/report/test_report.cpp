@@ -274,6 +274,12 @@ TEST(Report, RendersInHeadlessChromium) {
   EXPECT_EQ(sections, 5u);  // atmos-01, -09, -11, atmos-99 (table only), the MC store's case
 
   ASSERT_TRUE(fs::exists(png)) << o.output.substr(0, 2000);
+  // Zoom, pan and reset, driven by synthetic events on the first plot (index.html#selftest).
+  o = run(std::string(chromium) + flags + " --window-size=1400,1000 --dump-dom file://" + index.string() + "#selftest");
+  ASSERT_EQ(o.exit_code, 0) << o.output.substr(0, 2000);
+  EXPECT_NE(o.output.find("data-selftest=\"zoom axes pan reset\""), std::string::npos)
+      << o.output.substr(0, o.output.find("<h1>"));
+  EXPECT_NE(o.output.find("id=\"js-errors\" data-count=\"0\""), std::string::npos);
   EXPECT_GT(fs::file_size(png), 50'000u);  // a blank 1400x3000 page compresses to a few KB
   if (const char* keep = std::getenv("SIXDOF_KEEP_REPORT_TEST")) {
     fs::copy_file(png, fs::path(keep) / "report.png", fs::copy_options::overwrite_existing);

@@ -136,3 +136,32 @@ TEST(Cli, BadOptionValueIsOneClearError) {
   EXPECT_EQ(o.exit_code, 2);
   EXPECT_NE(o.output.find("atmosphere form 'table-0m'"), std::string::npos) << o.output;
 }
+
+TEST(Cli, DavemlCheckRunsEveryStaticShotOfTheF16Files) {
+  const std::string dir = std::string(SIXDOF_TEST_DATA_DIR) + "/models/F16_package/F16_S119_source/";
+  for (const char* f : {"F16_aero.dml", "F16_prop.dml", "F16_inertia.dml", "F16_control.dml", "F16_gnc.dml"}) {
+    const Outcome o = run_cli("daveml-check -q " + dir + f);
+    EXPECT_EQ(o.exit_code, 0) << f << "\n" << o.output;
+    EXPECT_NE(o.output.find(", 0 failed"), std::string::npos) << f << "\n" << o.output;
+  }
+  const Outcome missing = run_cli("daveml-check /no/such/model.dml");
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.output.find("/no/such/model.dml"), std::string::npos) << missing.output;
+}
+
+TEST(Cli, TrimPrintsTheThreeDefinitionsAndSimFivesPitch) {
+  const Outcome o = run_cli("trim atmos-11 " + kData);
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  for (const char* d : {"zero-inertial-rate", "follow-earth-curvature-pitch", "hold-local-level"})
+    EXPECT_NE(o.output.find(std::string("definition ") + d), std::string::npos) << d;
+  // The pitch of the last block (hold-local-level, SIM 5's definition) is
+  // within issue 4's 0.001 deg of SIM 5's trimmed 2.6389261 deg (its t = 0 row).
+  const std::size_t block = o.output.find("definition hold-local-level");
+  const std::size_t at = o.output.find("pitch", block);
+  ASSERT_NE(at, std::string::npos);
+  const double pitch_deg = std::stod(o.output.substr(o.output.find_first_of("0123456789-", at + 5)));
+  EXPECT_NEAR(pitch_deg, 2.6389261150480663, 0.001);
+  const Outcome bad = run_cli("trim atmos-09 " + kData);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.output.find("not an aircraft case"), std::string::npos) << bad.output;
+}

@@ -23,6 +23,7 @@ struct CommonOptions {
   std::string atmosphere = "equations";
   std::string gravity_direction = "full";
   std::string trim_definition = "hold-local-level";
+  std::string inertia_rate_term = "omitted";
   bool quiet = false;
 };
 

@@ -17,10 +17,16 @@ int main(int argc, char** argv) {
     if (!with_run_settings) return;
     sub->add_option("--integrator", opt.integrator, "euler | rk2 | rk4 | dp54")->capture_default_str();
     sub->add_option("--step", opt.step_s, "integration step [s] (initial step for dp54 and rkf78); default: the case's own (5 ms atmospheric, 1 s orbital)");
-    sub->add_option("--atmosphere", opt.atmosphere, "equations | table-<step>m, e.g. table-1000m")->capture_default_str();
+    sub->add_option("--atmosphere", opt.atmosphere,
+                    "equations | table-<step>m (e.g. table-1000m) | table-1000m-500m | table:<metres,...>;\n"
+                    "  suffix +vacuum-above-86km or +isothermal-above-86km for the air above 86 km (case 17)")
+        ->capture_default_str();
     sub->add_option("--gravity-direction", opt.gravity_direction, "full | geocentric")->capture_default_str();
     sub->add_option("--trim-definition", opt.trim_definition,
                     "aircraft trim: zero-inertial-rate | follow-earth-curvature-pitch | hold-local-level")
+        ->capture_default_str();
+    sub->add_option("--inertia-rate-term", opt.inertia_rate_term,
+                    "case 17: the k J-dot omega term of Euler's equation with varying inertia: omitted | half | full")
         ->capture_default_str();
   };
 

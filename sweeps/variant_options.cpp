@@ -8,6 +8,13 @@
 namespace sixdof::sweeps {
 
 Atmosphere parse_atmosphere_form(const std::string& text) {
+  // A suffix chooses what sits above 86 km (case 17, docs/case17.md).
+  for (const auto& [suffix, above] : {std::pair<const char*, Above86km>{"+vacuum-above-86km", Above86km::Vacuum},
+                                      {"+isothermal-above-86km", Above86km::Isothermal}}) {
+    const std::string sfx = suffix;
+    if (text.size() > sfx.size() && text.compare(text.size() - sfx.size(), sfx.size(), sfx) == 0)
+      return parse_atmosphere_form(text.substr(0, text.size() - sfx.size())).with_above_86km(above);
+  }
   if (text == "equations") return Atmosphere::equations();
   if (text == "table-1000m-500m") {
     // sixdof's definition (docs/batch.md): 1000 m to the tropopause, 500 m above.
@@ -40,7 +47,7 @@ Atmosphere parse_atmosphere_form(const std::string& text) {
     const auto [ptr, ec] = std::from_chars(num.data(), num.data() + num.size(), step_m);
     if (ec == std::errc() && ptr == num.data() + num.size() && step_m > 0.0) return Atmosphere::table_uniform(step_m);
   }
-  throw std::invalid_argument("atmosphere form '" + text + "': expected 'equations', 'table-<step>m' (e.g. table-1000m), 'table-1000m-500m' or 'table:<metres,...>'");
+  throw std::invalid_argument("atmosphere form '" + text + "': expected 'equations', 'table-<step>m' (e.g. table-1000m), 'table-1000m-500m' or 'table:<metres,...>', optionally followed by '+vacuum-above-86km' or '+isothermal-above-86km'");
 }
 
 GravityDirection parse_gravity_direction(const std::string& text) {
@@ -63,6 +70,8 @@ std::string describe(const RunSettings& s) {
   else
     o << ", step " << s.step_s << " s";
   o << ", " << s.atmosphere.description() << ", gravity " << gravity_direction_name(s.gravity_direction);
+  if (s.rocket.inertia_rate != InertiaRateTerm::Omitted)
+    o << ", inertia-rate term " << inertia_rate_term_name(s.rocket.inertia_rate);
   return o.str();
 }
 

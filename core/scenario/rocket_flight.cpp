@@ -7,6 +7,17 @@
 #include "core/recording/signals.hpp"
 
 namespace sixdof {
+
+InertiaRateTerm inertia_rate_term_from_name(std::string_view name) {
+  if (name == "omitted") return InertiaRateTerm::Omitted;
+  if (name == "half") return InertiaRateTerm::Half;
+  if (name == "full") return InertiaRateTerm::Full;
+  throw std::invalid_argument("inertia-rate term '" + std::string(name) + "': expected omitted, half or full");
+}
+
+const char* inertia_rate_term_name(InertiaRateTerm k) {
+  return k == InertiaRateTerm::Omitted ? "omitted" : k == InertiaRateTerm::Half ? "half" : "full";
+}
 namespace {
 
 // The scenario's [propulsion] numbers must be the DMLs' (they are copied there

@@ -32,23 +32,13 @@
 #include "core/scenario/rocket_definition.hpp"
 #include "core/scenario/run_loop.hpp"
 #include "core/scenario/scenario.hpp"
+#include "core/scenario/rocket_options.hpp"
 #include "core/scenario/simulation.hpp"
 #include "core/vehicle/rocket/two_stage.hpp"
 
 namespace sixdof {
 
-enum class InertiaRateTerm { Omitted, Half, Full };
-// How the aero moment about the MRC reaches the CM (sweep variants of docs/case17.md):
-// Transfer (the README's cross product), None (moments used as if about the CM),
-// ReversedArm (the arm with the wrong sign: M_mrc + r_(mrc->cm) x F).
-enum class MomentTransfer { Transfer, None, ReversedArm };
-
-struct RocketOptions {
-  InertiaRateTerm inertia_rate = InertiaRateTerm::Omitted;
-  MomentTransfer moment_transfer = MomentTransfer::Transfer;
-  // Shift every event by this much [s] (the continuity test of the event handling).
-  double event_shift_s = 0.0;
-};
+// InertiaRateTerm, MomentTransfer, RocketOptions: core/scenario/rocket_options.hpp (RunSettings::rocket).
 
 class RocketFlight {
  public:

@@ -12,7 +12,7 @@ RunResult run_scenario(const Scenario& scenario, const RunSettings& requested, c
   // One branch per kind of flight; the sphere and brick cases are the default.
   if (scenario.aircraft) return simulate_aircraft(scenario, settings, data_dir);
   if (scenario.orbital) return simulate_orbital(scenario, settings, data_dir);
-  if (scenario.rocket) return simulate_rocket(scenario, settings, data_dir);
+  if (scenario.rocket) return simulate_rocket(scenario, settings, data_dir, settings.rocket);
   const Vehicle vehicle = load_vehicle(scenario, data_dir);
   return simulate(scenario, vehicle, settings);
 }

@@ -12,6 +12,7 @@
 #include "core/eom/rigid_body.hpp"
 #include "core/integrators/steppers.hpp"
 #include "core/recording/time_history.hpp"
+#include "core/scenario/rocket_options.hpp"
 #include "core/scenario/run_loop.hpp"
 #include "core/scenario/scenario.hpp"
 #include "core/trim/trim_definition.hpp"
@@ -30,6 +31,8 @@ struct RunSettings : LoopSettings {
   GravityDirection gravity_direction = GravityDirection::FullVector;
   // How an aircraft case's trim defines "straight and level" (core/trim/).
   TrimDefinition trim_definition = TrimDefinition::HoldLocalLevel;
+  // The two-stage rocket's J-dot omega term and moment transfer (case 17).
+  RocketOptions rocket;
 };
 
 struct Vehicle {

@@ -11,6 +11,8 @@
 
 #include "core/recording/signals.hpp"
 #include "core/scenario/rocket_flight.hpp"
+#include "core/scenario/run.hpp"
+#include "sweeps/variant_options.hpp"
 #include "reference/catalog.hpp"
 #include "reference/nesc_csv.hpp"
 
@@ -91,12 +93,14 @@ TEST(Rocket, WithSim45ModelChoicesItLandsOnTheirEndPoints) {
   // in altitude; in longitude the downrange distance R*dlon may be up to twice
   // that altitude spread (the trajectory is ~22 deg from horizontal at 200 s,
   // so a path-length error moves downrange about 2.5x more than altitude).
+  // Selected as a user does (--atmosphere equations+vacuum-above-86km
+  // --inertia-rate-term half), through the one entry point the CLI uses.
   const Scenario s = case17();
   RunSettings settings;
-  settings.atmosphere = settings.atmosphere.with_above_86km(Above86km::Vacuum);
-  RocketOptions o;
-  o.inertia_rate = InertiaRateTerm::Half;
-  const RunResult r = simulate_rocket(s, settings, SIXDOF_TEST_DATA_DIR, o);
+  settings.atmosphere = sweeps::parse_atmosphere_form("equations+vacuum-above-86km");
+  ASSERT_EQ(settings.atmosphere.above_86km(), Above86km::Vacuum);
+  settings.rocket.inertia_rate = inertia_rate_term_from_name("half");
+  const RunResult r = run_scenario(s, settings, SIXDOF_TEST_DATA_DIR);
   ASSERT_TRUE(r.ok) << r.status;
   const auto sims = reference::load_reference_sims(SIXDOF_TEST_DATA_DIR, *s.nesc_folder, true);
   const TimeHistory* s4 = nullptr;
@@ -113,4 +117,15 @@ TEST(Rocket, WithSim45ModelChoicesItLandsOnTheirEndPoints) {
   EXPECT_LE(std::min(std::abs(alt - alt4), std::abs(alt - alt5)), spread_ft);
   const double ft_per_deg = 6378137.0 / 0.3048 * 3.14159265358979323846 / 180.0;
   EXPECT_LE(std::min(std::abs(lon - lon4), std::abs(lon - lon5)) * ft_per_deg, 2.0 * spread_ft);
+}
+
+TEST(Rocket, ChoiceNamesAreCheckedAndNamed) {
+  EXPECT_THROW(inertia_rate_term_from_name("quarter"), std::invalid_argument);
+  EXPECT_EQ(sweeps::parse_atmosphere_form("table-1000m+isothermal-above-86km").above_86km(), Above86km::Isothermal);
+  try {
+    sweeps::parse_atmosphere_form("equations+vacuum");
+    FAIL() << "an unknown suffix must be rejected";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("equations+vacuum"), std::string::npos) << e.what();
+  }
 }

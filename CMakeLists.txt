@@ -21,6 +21,10 @@ pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 pkg_check_modules(ERFA REQUIRED IMPORTED_TARGET erfa)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# No FMA contraction anywhere: the lane path (core/lanes/) is bit-identical to
+# the scalar path only if both round a*b+c the same way (a no-op on the
+# x86-64 baseline, which has no FMA; it matters with -march=native).
+add_compile_options(-ffp-contract=off)
 
 # Where the NESC data lives when neither --data nor $SIXDOF_DATA is given:
 # ../shared/nesc next to the checkout.

@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "batch/batch_store.hpp"
+#include "batch/lane_packs.hpp"
 #include "batch/progress.hpp"
 #include "core/scenario/run.hpp"
 #include "reference/catalog.hpp"
@@ -222,10 +223,20 @@ BatchReport run_batch(const sweeps::VariantSpec& spec, const reference::Catalog&
     }
   });
 
-  tbb::parallel_for(std::size_t{0}, pending.size(), [&](std::size_t k) {
+  // Eligible variants run in lane packs (lane_packs.hpp), the rest alone.
+  const std::vector<std::vector<std::size_t>> units = plan_work_units(variants, pending, catalog, options.lanes);
+  std::atomic<std::size_t> in_lane_packs{0};
+  tbb::parallel_for(std::size_t{0}, units.size(), [&](std::size_t k) {
     if (writer_failed) return;
-    auto f = std::make_shared<Finished>(run_one(spec, variants[pending[k]], catalog, data_dir));
-    queue.push(std::move(f));
+    std::optional<std::vector<RunResult>> pack;
+    if (units[k].size() > 1) pack = run_lane_pack(spec, variants, units[k], catalog, data_dir);
+    if (pack) in_lane_packs += units[k].size();
+    for (std::size_t j = 0; j < units[k].size(); ++j) {
+      const sweeps::Variant& v = variants[units[k][j]];
+      auto f = std::make_shared<Finished>(pack ? Finished{v.index, std::move((*pack)[j])}
+                                               : run_one(spec, v, catalog, data_dir));
+      queue.push(std::move(f));
+    }
   });
   queue.push(nullptr);
   writer.join();
@@ -242,6 +253,7 @@ BatchReport run_batch(const sweeps::VariantSpec& spec, const reference::Catalog&
   report.variants = variants.size();
   report.ran = pending.size() + probes.size();
   report.failed = failed;
+  report.in_lane_packs = in_lane_packs;
   report.ok = done - failed;
   report.wall_s = wall_s;
   report.store = store_file;

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "core/lanes/atmospheric_pack.hpp"
 #include "sweeps/variant_spec.hpp"
 
 namespace sixdof::reference {
@@ -20,12 +21,16 @@ struct BatchOptions {
   bool quiet = false;
   bool resume = false;          // complete an interrupted store instead of starting over
   std::optional<long> sample;   // run only this Monte-Carlo sample (all grid points)
+  // Lane-pack width for eligible variants (batch/lane_packs.hpp); 1: every
+  // variant alone on the scalar path (--no-lanes). The store is the same.
+  int lanes = lanes::kDefaultLanes;
   std::string sixdof_version = "?";
   std::string git_revision = "?";
 };
 
 struct BatchReport {
   std::size_t variants = 0, ran = 0, ok = 0, failed = 0;
+  std::size_t in_lane_packs = 0;  // of those run, how many ran in lane packs
   double wall_s = 0.0;
   std::filesystem::path store, summary_csv, stats_csv;
 };

@@ -49,12 +49,13 @@ int cmd_batch(const CommonOptions& opt, const BatchCommandOptions& b) {
   options.threads = b.threads;
   options.quiet = opt.quiet;
   options.resume = b.resume;
+  if (b.no_lanes) options.lanes = 1;
   options.sample = b.sample;
   options.sixdof_version = SIXDOF_VERSION;
   options.git_revision = SIXDOF_GIT_REVISION;
   const batch::BatchReport r = batch::run_batch(spec, catalog, data_dir, b.out, options);
   std::cout << r.variants << " variants (" << r.ran << " run now), " << r.ok << " ok, " << r.failed << " failed, "
-            << r.wall_s << " s wall\n  store    " << r.store.string() << "\n  summary  " << r.summary_csv.string()
+            << r.wall_s << " s wall, " << r.in_lane_packs << " in lane packs\n  store    " << r.store.string() << "\n  summary  " << r.summary_csv.string()
             << "\n";
   if (!r.stats_csv.empty()) std::cout << "  stats    " << r.stats_csv.string() << "\n";
   return r.failed ? 1 : 0;

@@ -24,6 +24,7 @@ add_library(sixdof_core STATIC
   recording/signals.cpp
   recording/orbital_signals.cpp
   integrators/steppers.cpp
+  lanes/atmospheric_pack.cpp
 )
 target_include_directories(sixdof_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(sixdof_core PUBLIC Eigen3::Eigen sixdof_daveml )

@@ -13,4 +13,8 @@ namespace sixdof {
 // recorded so far.
 RunResult run_scenario(const Scenario& scenario, const RunSettings& settings, const std::filesystem::path& data_dir);
 
+// The settings a run of the scenario uses: the case's own step when
+// step_from_scenario is set.
+RunSettings resolved_settings(const Scenario& scenario, const RunSettings& requested);
+
 }  // namespace sixdof

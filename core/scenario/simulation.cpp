@@ -78,18 +78,30 @@ void observe_environment(const EarthModel& earth, const GravityField& gravity, c
   o.g_I = R_EI.transpose() * gravity.acceleration_E(o.r_EB_E);
 }
 
-void AtmosphericFlight::evaluate(double t, const State13& x, Observation& o) {
+void AtmosphericFlight::environment(double t, const State13& x, Observation& o) const {
   observe_environment(scenario_.earth, gravity_, atmosphere_, scenario_.wind, t, x, o);
-  o.aero_Mrc = vehicle_.aero.loads(o.air, aero_ws_);
+}
+
+void AtmosphericFlight::complete(Observation& o) const {
   // M_cm = M_mrc + r_(cm->mrc) x F = M_mrc - r_(mrc->cm) x F
   o.aero_moment_Cm_B_Nm = o.aero_Mrc.moment_Mrc_B_Nm - vehicle_.mass.r_MrcToCm_B_m.cross(o.aero_Mrc.force_B_N);
   o.a_EB_I = o.g_I + o.R_BI.transpose() * o.aero_Mrc.force_B_N / vehicle_.mass.mass_kg;
 }
 
+State13 AtmosphericFlight::derivative(const State13& x, const Observation& o) const {
+  return rigid_body_derivative(x, o.a_EB_I, o.aero_moment_Cm_B_Nm, vehicle_.mass.inertia_B_kg_m2, inertia_inv_B_);
+}
+
+void AtmosphericFlight::evaluate(double t, const State13& x, Observation& o) {
+  environment(t, x, o);
+  o.aero_Mrc = vehicle_.aero.loads(o.air, aero_ws_);
+  complete(o);
+}
+
 void AtmosphericFlight::operator()(double t, const State13& x, State13& dxdt) {
   Observation o;
   evaluate(t, x, o);
-  dxdt = rigid_body_derivative(x, o.a_EB_I, o.aero_moment_Cm_B_Nm, vehicle_.mass.inertia_B_kg_m2, inertia_inv_B_);
+  dxdt = derivative(x, o);
 }
 
 Observation AtmosphericFlight::observe(double t, const State13& x) {

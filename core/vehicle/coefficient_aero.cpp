@@ -30,25 +30,32 @@ CoefficientAero CoefficientAero::load(const std::filesystem::path& file,
 }
 
 AeroLoads CoefficientAero::loads(const AirData& air, std::span<double> ws) const {
-  vrw_.write_si(ws, air.tas_m_s);
-  pb_.write_si(ws, air.w_air_B_rad_s.x());
-  qb_.write_si(ws, air.w_air_B_rad_s.y());
-  rb_.write_si(ws, air.w_air_B_rad_s.z());
-  alpha_.write_si(ws, air.alpha_rad);
-  beta_.write_si(ws, air.beta_rad);
-  mach_.write_si(ws, air.mach);
+  write_inputs(air, ws.data(), 1);
   model_.evaluate(ws);
+  return loads_from_outputs(air, ws.data(), 1);
+}
 
+void CoefficientAero::write_inputs(const AirData& air, double* ws, std::size_t stride) const {
+  vrw_.write_si(ws, stride, air.tas_m_s);
+  pb_.write_si(ws, stride, air.w_air_B_rad_s.x());
+  qb_.write_si(ws, stride, air.w_air_B_rad_s.y());
+  rb_.write_si(ws, stride, air.w_air_B_rad_s.z());
+  alpha_.write_si(ws, stride, air.alpha_rad);
+  beta_.write_si(ws, stride, air.beta_rad);
+  mach_.write_si(ws, stride, air.mach);
+}
+
+AeroLoads CoefficientAero::loads_from_outputs(const AirData& air, const double* ws, std::size_t stride) const {
   AeroLoads out;
   if (air.qbar_Pa <= 0.0 || air.tas_m_s <= 0.0) return out;  // no air-relative motion, no load
-  const double qs = air.qbar_Pa * sref_.read_si(ws);
+  const double qs = air.qbar_Pa * sref_.read_si(ws, stride);
   const Vector3 v_hat = air.v_air_B_m_s / air.tas_m_s;
   // Lift is normal to V in the body x-z plane, positive towards -z (stability axes).
   const Vector3 lift_hat(std::sin(air.alpha_rad), 0.0, -std::cos(air.alpha_rad));
-  out.force_B_N = qs * (-cd_.read_si(ws) * v_hat + cl_.read_si(ws) * lift_hat +
-                        Vector3(0.0, cy_.read_si(ws), 0.0));
-  const double b = bspan_.read_si(ws), c = cbar_.read_si(ws);
-  const double cl = croll_.read_si(ws), cm = cpitch_.read_si(ws), cn = cyaw_.read_si(ws);
+  out.force_B_N = qs * (-cd_.read_si(ws, stride) * v_hat + cl_.read_si(ws, stride) * lift_hat +
+                        Vector3(0.0, cy_.read_si(ws, stride), 0.0));
+  const double b = bspan_.read_si(ws, stride), c = cbar_.read_si(ws, stride);
+  const double cl = croll_.read_si(ws, stride), cm = cpitch_.read_si(ws, stride), cn = cyaw_.read_si(ws, stride);
   if ((cl != 0.0 || cn != 0.0) && bspan_.slot < 0)
     throw daveml::ModelError(model_.file().string() + ": rolling/yawing moment coefficient without referenceWingSpan");
   if (cm != 0.0 && cbar_.slot < 0)

@@ -39,6 +39,11 @@ class CoefficientAero {
   std::vector<double> make_workspace() const { return model_.make_workspace(); }
   // ws: a workspace from make_workspace(), owned by the caller (one per simulation).
   AeroLoads loads(const AirData& air, std::span<double> ws) const;
+  // loads() in its two halves around the model evaluation, on ws[slot * stride]
+  // (stride 1: a scalar workspace; lane l of a daveml::LaneProgram: ws + l, W).
+  void write_inputs(const AirData& air, double* ws, std::size_t stride) const;
+  AeroLoads loads_from_outputs(const AirData& air, const double* ws, std::size_t stride) const;
+  const daveml::Model& model() const { return model_; }
 
  private:
   using Port = daveml::Port;

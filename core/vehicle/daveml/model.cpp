@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <type_traits>
 
 #include "core/vehicle/daveml/program.hpp"
 
@@ -30,13 +31,15 @@ double root(double x, double n) {
 }
 
 // Multilinear lookup with per-dimension interpolation modes (DAVEML.md §2.9).
-double lookup(const Model::Impl& m, const Table& t, const double* ws) {
+// ws[slot * stride]: stride 1 for a scalar workspace, W for lane 0 of a
+// structure-of-arrays workspace (LaneProgram) offset by the lane.
+double lookup(const Model::Impl& m, const Table& t, const double* ws, std::size_t stride) {
   std::array<double, kMaxTableDims> weight;
   std::array<std::int32_t, kMaxTableDims> step;
   std::int32_t base = t.data_offset;
   for (int d = 0; d < t.n_dims; ++d) {
     const TableDim& dim = m.dims[static_cast<std::size_t>(t.dim_begin + d)];
-    double x = ws[dim.input_slot];
+    double x = ws[static_cast<std::size_t>(dim.input_slot) * stride];
     if (std::isnan(x)) return kNaN;
     x = std::max(x, dim.min_attr);
     x = std::min(x, dim.max_attr);
@@ -85,6 +88,70 @@ double lookup(const Model::Impl& m, const Table& t, const double* ws) {
   return acc;
 }
 
+// The value of one arithmetic/logic instruction: the single definition of the
+// semantics, shared by the scalar and the lane evaluator (so each lane of a
+// LaneProgram computes exactly what execute() computes).
+inline double apply_op(Op op, double a, double b) {
+  switch (op) {
+    case Op::Copy: return a;
+    case Op::Neg: return -a;
+    case Op::Add: return a + b;
+    case Op::Sub: return a - b;
+    case Op::Mul: return a * b;
+    case Op::Div: return a / b;
+    case Op::Pow: return std::pow(a, b);
+    case Op::Root: return root(a, b);
+    case Op::Abs: return std::fabs(a);
+    case Op::Sqrt: return std::sqrt(a);
+    case Op::Exp: return std::exp(a);
+    case Op::Ln: return std::log(a);
+    case Op::Log10: return std::log10(a);
+    case Op::LogBase: return std::log(a) / std::log(b);
+    case Op::Floor: return std::floor(a);
+    case Op::Ceil: return std::ceil(a);
+    // MathML integer quotient/remainder, truncating toward zero (P10: the
+    // NASA tool treats quotient as plain division; MathML does not).
+    case Op::Rem: return std::fmod(a, b);
+    case Op::Quotient: return std::trunc(a / b);
+    // Written so that a NaN first operand propagates (limits must not hide NaN).
+    case Op::Min: return b < a ? b : a;
+    case Op::Max: return a < b ? b : a;
+    case Op::Sin: return std::sin(a);
+    case Op::Cos: return std::cos(a);
+    case Op::Tan: return std::tan(a);
+    case Op::Sec: return 1.0 / std::cos(a);
+    case Op::Csc: return 1.0 / std::sin(a);
+    case Op::Cot: return 1.0 / std::tan(a);
+    case Op::Sinh: return std::sinh(a);
+    case Op::Cosh: return std::cosh(a);
+    case Op::Tanh: return std::tanh(a);
+    case Op::Sech: return 1.0 / std::cosh(a);
+    case Op::Csch: return 1.0 / std::sinh(a);
+    case Op::Coth: return 1.0 / std::tanh(a);
+    case Op::Asin: return std::asin(a);
+    case Op::Acos: return std::acos(a);
+    case Op::Atan: return std::atan(a);
+    case Op::Asec: return std::acos(1.0 / a);
+    case Op::Acsc: return std::asin(1.0 / a);
+    case Op::Acot: return a == 0.0 ? std::numbers::pi / 2.0 : std::atan(1.0 / a);
+    case Op::Asinh: return std::asinh(a);
+    case Op::Acosh: return std::acosh(a);
+    case Op::Atanh: return std::atanh(a);
+    case Op::Atan2: return std::atan2(a, b);
+    case Op::Eq: return truth(a == b);
+    case Op::Neq: return truth(a != b);
+    case Op::Lt: return truth(a < b);
+    case Op::Leq: return truth(a <= b);
+    case Op::Gt: return truth(a > b);
+    case Op::Geq: return truth(a >= b);
+    case Op::And: return truth(a != 0.0 && b != 0.0);
+    case Op::Or: return truth(a != 0.0 || b != 0.0);
+    case Op::Xor: return truth((a != 0.0) != (b != 0.0));
+    case Op::Not: return truth(a == 0.0);
+    default: return kNaN;  // control ops are handled by the callers
+  }
+}
+
 }  // namespace
 
 void execute(const Model::Impl& m, double* ws) {
@@ -96,74 +163,13 @@ void execute(const Model::Impl& m, double* ws) {
     // Control flow and table lookups do not take two slot operands.
     if (in.op >= Op::JumpIfFalse) {
       if (in.op == Op::Table)
-        ws[in.dst] = lookup(m, m.tables[static_cast<std::size_t>(in.a)], ws);
+        ws[in.dst] = lookup(m, m.tables[static_cast<std::size_t>(in.a)], ws, 1);
       else if (in.op == Op::Jump || ws[in.a] == 0.0)
         pc = static_cast<std::size_t>(in.dst);
       continue;
     }
     // Every other instruction has valid slots in a and b (unary ops: b == a).
-    const double a = ws[in.a];
-    const double b = ws[in.b];
-    double r;
-    switch (in.op) {
-      case Op::Copy: r = a; break;
-      case Op::Neg: r = -a; break;
-      case Op::Add: r = a + b; break;
-      case Op::Sub: r = a - b; break;
-      case Op::Mul: r = a * b; break;
-      case Op::Div: r = a / b; break;
-      case Op::Pow: r = std::pow(a, b); break;
-      case Op::Root: r = root(a, b); break;
-      case Op::Abs: r = std::fabs(a); break;
-      case Op::Sqrt: r = std::sqrt(a); break;
-      case Op::Exp: r = std::exp(a); break;
-      case Op::Ln: r = std::log(a); break;
-      case Op::Log10: r = std::log10(a); break;
-      case Op::LogBase: r = std::log(a) / std::log(b); break;
-      case Op::Floor: r = std::floor(a); break;
-      case Op::Ceil: r = std::ceil(a); break;
-      // MathML integer quotient/remainder, truncating toward zero (P10: the
-      // NASA tool treats quotient as plain division; MathML does not).
-      case Op::Rem: r = std::fmod(a, b); break;
-      case Op::Quotient: r = std::trunc(a / b); break;
-      // Written so that a NaN first operand propagates (limits must not hide NaN).
-      case Op::Min: r = b < a ? b : a; break;
-      case Op::Max: r = a < b ? b : a; break;
-      case Op::Sin: r = std::sin(a); break;
-      case Op::Cos: r = std::cos(a); break;
-      case Op::Tan: r = std::tan(a); break;
-      case Op::Sec: r = 1.0 / std::cos(a); break;
-      case Op::Csc: r = 1.0 / std::sin(a); break;
-      case Op::Cot: r = 1.0 / std::tan(a); break;
-      case Op::Sinh: r = std::sinh(a); break;
-      case Op::Cosh: r = std::cosh(a); break;
-      case Op::Tanh: r = std::tanh(a); break;
-      case Op::Sech: r = 1.0 / std::cosh(a); break;
-      case Op::Csch: r = 1.0 / std::sinh(a); break;
-      case Op::Coth: r = 1.0 / std::tanh(a); break;
-      case Op::Asin: r = std::asin(a); break;
-      case Op::Acos: r = std::acos(a); break;
-      case Op::Atan: r = std::atan(a); break;
-      case Op::Asec: r = std::acos(1.0 / a); break;
-      case Op::Acsc: r = std::asin(1.0 / a); break;
-      case Op::Acot: r = a == 0.0 ? std::numbers::pi / 2.0 : std::atan(1.0 / a); break;
-      case Op::Asinh: r = std::asinh(a); break;
-      case Op::Acosh: r = std::acosh(a); break;
-      case Op::Atanh: r = std::atanh(a); break;
-      case Op::Atan2: r = std::atan2(a, b); break;
-      case Op::Eq: r = truth(a == b); break;
-      case Op::Neq: r = truth(a != b); break;
-      case Op::Lt: r = truth(a < b); break;
-      case Op::Leq: r = truth(a <= b); break;
-      case Op::Gt: r = truth(a > b); break;
-      case Op::Geq: r = truth(a >= b); break;
-      case Op::And: r = truth(a != 0.0 && b != 0.0); break;
-      case Op::Or: r = truth(a != 0.0 || b != 0.0); break;
-      case Op::Xor: r = truth((a != 0.0) != (b != 0.0)); break;
-      case Op::Not: r = truth(a == 0.0); break;
-      default: r = kNaN; break;  // control ops handled above
-    }
-    ws[in.dst] = r;
+    ws[in.dst] = apply_op(in.op, ws[in.a], ws[in.b]);
   }
 }
 
@@ -223,6 +229,122 @@ void Model::evaluate(std::span<double> ws) const {
                                 " slots, model needs " + std::to_string(m.init_ws.size()));
   std::copy(m.init_ws.begin() + m.const_begin, m.init_ws.begin() + m.lit_end, ws.begin() + m.const_begin);
   execute(m, ws.data());
+}
+
+namespace {
+
+bool same_program(const Model::Impl& a, const Model::Impl& b) {
+  return a.file == b.file && a.code == b.code && a.tables == b.tables && a.dims == b.dims &&
+         a.breakpoints == b.breakpoints && a.table_data == b.table_data && a.init_ws.size() == b.init_ws.size() &&
+         a.const_begin == b.const_begin && a.lit_end == b.lit_end;
+}
+
+// Runs the program over W lanes of ws[slot * W + lane]. Returns false (at the
+// first conditional whose lanes disagree) without finishing; the caller then
+// evaluates lane by lane.
+template <int W>
+bool execute_lanes(const Model::Impl& m, double* ws) {
+  const Instr* code = m.code.data();
+  const std::size_t n = m.code.size();
+  std::size_t pc = 0;
+  while (pc < n) {
+    const Instr& in = code[pc++];
+    double* d = ws + static_cast<std::size_t>(in.dst) * W;
+    if (in.op >= Op::JumpIfFalse) {
+      if (in.op == Op::Table) {
+        const Table& t = m.tables[static_cast<std::size_t>(in.a)];
+        for (int l = 0; l < W; ++l) d[l] = lookup(m, t, ws + l, W);
+      } else if (in.op == Op::Jump) {
+        pc = static_cast<std::size_t>(in.dst);
+      } else {
+        const double* c = ws + static_cast<std::size_t>(in.a) * W;
+        const bool jump = c[0] == 0.0;
+        for (int l = 1; l < W; ++l)
+          if ((c[l] == 0.0) != jump) return false;
+        if (jump) pc = static_cast<std::size_t>(in.dst);
+      }
+      continue;
+    }
+    const double* pa = ws + static_cast<std::size_t>(in.a) * W;
+    const double* pb = ws + static_cast<std::size_t>(in.b) * W;
+    // The common ops get a loop of their own (a constant op folds apply_op
+    // into plain vectorisable arithmetic); the rest share one loop.
+    auto each = [&](auto op) {
+      for (int l = 0; l < W; ++l) d[l] = apply_op(op.value, pa[l], pb[l]);
+    };
+    switch (in.op) {
+      case Op::Copy: each(std::integral_constant<Op, Op::Copy>{}); break;
+      case Op::Neg: each(std::integral_constant<Op, Op::Neg>{}); break;
+      case Op::Add: each(std::integral_constant<Op, Op::Add>{}); break;
+      case Op::Sub: each(std::integral_constant<Op, Op::Sub>{}); break;
+      case Op::Mul: each(std::integral_constant<Op, Op::Mul>{}); break;
+      case Op::Div: each(std::integral_constant<Op, Op::Div>{}); break;
+      case Op::Min: each(std::integral_constant<Op, Op::Min>{}); break;
+      case Op::Max: each(std::integral_constant<Op, Op::Max>{}); break;
+      default:
+        for (int l = 0; l < W; ++l) d[l] = apply_op(in.op, pa[l], pb[l]);
+        break;
+    }
+  }
+  return true;
+}
+
+// Lane l alone through the scalar evaluator, in the scratch lane.
+void execute_one_lane(const Model::Impl& m, double* ws, std::size_t lanes, std::size_t l, double* scratch) {
+  const std::size_t n = m.init_ws.size();
+  for (std::size_t k = 0; k < n; ++k) scratch[k] = ws[k * lanes + l];
+  execute(m, scratch);
+  for (std::size_t k = 0; k < n; ++k) ws[k * lanes + l] = scratch[k];
+}
+
+template <int W>
+bool execute_lanes_dispatch(const Model::Impl& m, double* ws, int lanes) {
+  if constexpr (W > 16) {
+    return false;
+  } else {
+    return lanes == W ? execute_lanes<W>(m, ws) : execute_lanes_dispatch<W * 2>(m, ws, lanes);
+  }
+}
+
+}  // namespace
+
+LaneProgram::LaneProgram(std::span<const Model> lanes) : models_(lanes.begin(), lanes.end()) {
+  if (models_.empty()) throw ModelError("LaneProgram: no lanes");
+  lanes_ = static_cast<int>(models_.size());
+  const Model::Impl& m0 = *models_.front().impl_;
+  for (const Model& mi : models_)
+    if (!same_program(m0, *mi.impl_))
+      throw ModelError(mi.file().string() + ": not the same compiled program as " + m0.file.string() +
+                       " (lanes may differ only in constant values)");
+  const std::size_t n = m0.init_ws.size(), w = models_.size();
+  init_ws_.resize(n * w);
+  for (std::size_t l = 0; l < w; ++l)
+    for (std::size_t k = 0; k < n; ++k) init_ws_[k * w + l] = models_[l].impl_->init_ws[k];
+}
+
+std::vector<double> LaneProgram::make_workspace() const {
+  std::vector<double> ws = init_ws_;
+  ws.resize(init_ws_.size() + (models_.empty() ? 0 : models_.front().workspace_size()), 0.0);
+  return ws;
+}
+
+void LaneProgram::evaluate(std::span<double> ws) const {
+  if (models_.empty()) return;
+  const Model::Impl& m = *models_.front().impl_;
+  const std::size_t n = m.init_ws.size(), w = models_.size();
+  if (ws.size() < (w + 1) * n)
+    throw std::invalid_argument(m.file.string() + ": lane workspace has " + std::to_string(ws.size()) +
+                                " slots, needs " + std::to_string((w + 1) * n));
+  const std::size_t begin = static_cast<std::size_t>(m.const_begin) * w, end = static_cast<std::size_t>(m.lit_end) * w;
+  std::copy(init_ws_.begin() + static_cast<long>(begin), init_ws_.begin() + static_cast<long>(end),
+            ws.begin() + static_cast<long>(begin));
+  // Powers of two up to 16 run the unrolled evaluator; a diverging
+  // conditional or another width runs lane by lane. Either way each lane is
+  // what execute() gives (a partial lane run only wrote slots that the
+  // scalar run recomputes from the inputs and constants).
+  if (execute_lanes_dispatch<1>(m, ws.data(), lanes_)) return;
+  double* scratch = ws.data() + w * n;
+  for (std::size_t l = 0; l < w; ++l) execute_one_lane(m, ws.data(), w, l, scratch);
 }
 
 std::size_t Model::static_shot_count() const { return impl_->shots.size(); }

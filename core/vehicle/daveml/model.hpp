@@ -114,9 +114,39 @@ class Model {
   struct Impl;  // defined in program.hpp (internal)
 
  private:
+  friend class LaneProgram;
   explicit Model(std::shared_ptr<const Impl> impl);
   const Impl& checked(int slot) const;
   std::shared_ptr<const Impl> impl_;
+};
+
+// W models compiled from one file whose programs differ only in the values of
+// constants and input defaults (Monte-Carlo overrides such as aero.CD),
+// evaluated together over one structure-of-arrays workspace:
+// ws[slot * W + lane]. Each instruction runs over the W lanes with the scalar
+// evaluator's arithmetic (one definition, apply_op in model.cpp), so each lane
+// is bit-identical to Model::evaluate of its own model. When the lanes of a
+// conditional (piecewise) disagree, that evaluation finishes lane by lane with
+// the scalar evaluator, in scratch space at the end of the workspace.
+class LaneProgram {
+ public:
+  LaneProgram() = default;
+  // Throws ModelError naming the files if the programs differ (other file,
+  // other computed structure) or lanes is empty.
+  explicit LaneProgram(std::span<const Model> lanes);
+
+  int lanes() const { return lanes_; }
+  const Model& model(int lane) const { return models_[static_cast<std::size_t>(lane)]; }
+  // (W + 1) * workspace_size() doubles: the W lanes, then one lane of scratch;
+  // every lane's slots hold that lane's make_workspace() values.
+  std::vector<double> make_workspace() const;
+  // Every lane of Model::evaluate at once. Thread-safe for distinct workspaces.
+  void evaluate(std::span<double> ws) const;
+
+ private:
+  std::vector<Model> models_;
+  int lanes_ = 0;
+  std::vector<double> init_ws_;  // SoA image of the lanes' initial workspaces
 };
 
 // Units at the model boundary: si = value * scale + offset.
@@ -138,6 +168,14 @@ struct Port {
   }
   double read_si(std::span<const double> ws) const {
     return slot >= 0 ? ws[static_cast<std::size_t>(slot)] * scale + offset : 0.0;
+  }
+  // The same on ws[slot * stride]: stride 1 is a scalar workspace; lane l of a
+  // LaneProgram workspace is (ws + l, W).
+  void write_si(double* ws, std::size_t stride, double si) const {
+    if (slot >= 0) ws[static_cast<std::size_t>(slot) * stride] = (si - offset) / scale;
+  }
+  double read_si(const double* ws, std::size_t stride) const {
+    return slot >= 0 ? ws[static_cast<std::size_t>(slot) * stride] * scale + offset : 0.0;
   }
 };
 // Binds by varID or name; `required` throws ModelError naming the file and variable.

@@ -42,6 +42,7 @@ struct Instr {
   std::int32_t dst;
   std::int32_t a;
   std::int32_t b;
+  bool operator==(const Instr&) const = default;
 };
 
 enum class Interp : std::uint8_t { Linear, Discrete, Floor, Ceiling };
@@ -57,12 +58,14 @@ struct TableDim {
   // first/last breakpoint unless extrapolation is allowed on that side
   // (+-inf when not applicable).
   double min_attr, max_attr, hold_lo, hold_hi;
+  bool operator==(const TableDim&) const = default;
 };
 
 struct Table {
   std::int32_t dim_begin;  // into Impl::dims
   std::int32_t n_dims;
   std::int32_t data_offset;  // into Impl::table_data
+  bool operator==(const Table&) const = default;
 };
 
 inline constexpr int kMaxTableDims = 12;

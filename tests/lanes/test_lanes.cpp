@@ -1,0 +1,327 @@
+// The lane path (core/lanes/, batch/lane_packs): every lane of a pack is
+// bit-identical to the scalar run of its variant. No tolerance: the lane
+// path performs the same IEEE operations in the same order on every value,
+// so any difference at all is a bug.
+//   - daveml::LaneProgram against Model::evaluate on every slot, with random
+//     inputs that make the lanes take different branches and table cells;
+//   - packs of cases 1-10 x euler/rk2/rk3/rk4/abm4 with dispersed initial
+//     conditions, aero and inertia constants, against simulate();
+//   - a pack with a failing lane gives the scalar statuses and histories;
+//   - a Monte-Carlo batch gives the same store with and without lanes.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <bit>
+#include <cstdint>
+#include <fstream>
+#include <random>
+
+#include "batch/batch_runner.hpp"
+#include "batch/batch_store.hpp"
+#include "batch/lane_packs.hpp"
+#include "core/lanes/atmospheric_pack.hpp"
+#include "core/scenario/run.hpp"
+#include "core/vehicle/daveml/model.hpp"
+#include "reference/catalog.hpp"
+#include "sweeps/variant_spec.hpp"
+
+using namespace sixdof;
+namespace fs = std::filesystem;
+
+namespace {
+
+const reference::Catalog& catalog() {
+  static const reference::Catalog c = reference::Catalog::load(SIXDOF_TEST_CASES_DIR);
+  return c;
+}
+
+// Equal bit patterns (so NaN == NaN and +0 != -0 are judged as stored).
+bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+
+::testing::AssertionResult same_history(const TimeHistory& a, const TimeHistory& b) {
+  if (a.names != b.names) return ::testing::AssertionFailure() << "signal names differ";
+  if (a.time_s != b.time_s) return ::testing::AssertionFailure() << "record times differ";
+  if (a.columns.size() != b.columns.size()) return ::testing::AssertionFailure() << "column counts differ";
+  for (std::size_t k = 0; k < a.columns.size(); ++k) {
+    if (a.columns[k].size() != b.columns[k].size()) return ::testing::AssertionFailure() << a.names[k] << ": lengths differ";
+    for (std::size_t i = 0; i < a.columns[k].size(); ++i)
+      if (!same_bits(a.columns[k][i], b.columns[k][i]))
+        return ::testing::AssertionFailure() << a.names[k] << " at t = " << a.time_s[i] << ": "
+                                             << a.columns[k][i] << " vs " << b.columns[k][i];
+  }
+  return ::testing::AssertionSuccess();
+}
+
+// --- daveml::LaneProgram ----------------------------------------------------
+
+// Every lane's every slot against the scalar evaluator of that lane's model.
+void expect_lanes_match_scalar(const std::vector<daveml::Model>& models, int trials, bool same_inputs_in_all_lanes) {
+  const daveml::LaneProgram program(models);
+  const std::size_t w = models.size(), n = models.front().workspace_size();
+  std::mt19937_64 rng(7);
+  // Inputs over [-4, 8] with exact small integers and halves mixed in, so
+  // conditionals go both ways and lookups land on breakpoints and outside.
+  std::uniform_real_distribution<double> u(-4.0, 8.0);
+  auto draw = [&] { return rng() % 4 == 0 ? std::round(2.0 * u(rng)) / 2.0 : u(rng); };
+  for (int trial = 0; trial < trials; ++trial) {
+    std::vector<std::vector<double>> scalar_ws(w);
+    std::vector<double> lane_ws = program.make_workspace();
+    std::vector<double> shared;
+    for (std::size_t j = 0; j < models.front().inputs().size(); ++j) shared.push_back(draw());
+    for (std::size_t l = 0; l < w; ++l) {
+      scalar_ws[l] = models[l].make_workspace();
+      std::size_t j = 0;
+      for (int slot : models[l].inputs()) {
+        const double x = same_inputs_in_all_lanes ? shared[j++] : draw();
+        scalar_ws[l][static_cast<std::size_t>(slot)] = x;
+        lane_ws[static_cast<std::size_t>(slot) * w + l] = x;
+      }
+      models[l].evaluate(scalar_ws[l]);
+    }
+    program.evaluate(lane_ws);
+    for (std::size_t l = 0; l < w; ++l)
+      for (std::size_t k = 0; k < n; ++k)
+        ASSERT_TRUE(same_bits(scalar_ws[l][k], lane_ws[k * w + l]))
+            << models[l].file() << " lane " << l << " of " << w << ", slot " << k << " ("
+            << (k < static_cast<std::size_t>(models[l].variable_count()) ? models[l].varID(static_cast<int>(k)) : "")
+            << "), trial " << trial << ": " << scalar_ws[l][k] << " vs " << lane_ws[k * w + l];
+  }
+}
+
+std::vector<daveml::Model> copies(const fs::path& file, std::size_t w) {
+  return std::vector<daveml::Model>(w, daveml::Model::load(file));
+}
+
+const fs::path kFixtures = SIXDOF_TEST_FIXTURES_DIR;
+const fs::path kModels = fs::path(SIXDOF_TEST_DATA_DIR) / "models";
+
+TEST(LaneProgram, EveryLaneEqualsTheScalarEvaluatorBitForBit) {
+  const std::vector<fs::path> files = {kFixtures / "daveml" / "mathml.dml", kFixtures / "daveml" / "tables.dml",
+                                       kModels / "atmospheric_simple" / "brick_aero.dml",
+                                       kModels / "F16_package" / "F16_S119_source" / "F16_aero.dml",
+                                       kModels / "F16_package" / "F16_S119_source" / "F16_control.dml"};
+  // 4 and 8: the unrolled evaluator (and its lane-by-lane finish when a
+  // conditional diverges); 3: a width that always runs lane by lane.
+  for (const fs::path& f : files)
+    for (std::size_t w : {4u, 8u, 3u}) {
+      SCOPED_TRACE(f.string() + " W=" + std::to_string(w));
+      expect_lanes_match_scalar(copies(f, w), 200, false);
+      expect_lanes_match_scalar(copies(f, w), 50, true);  // no divergence: the lane evaluator to the end
+    }
+}
+
+TEST(LaneProgram, LanesCarryTheirOwnConstants) {
+  const fs::path f = kModels / "atmospheric_simple" / "brick_aero.dml";
+  std::vector<daveml::Model> models;
+  for (double cmq : {-1.0, -0.5, -2.0, 0.25})
+    models.push_back(daveml::Model::load(f, {{{"CMQ_DAMPING", cmq}, {"CD", 0.01 - 0.001 * cmq}}}));
+  expect_lanes_match_scalar(models, 100, false);
+  expect_lanes_match_scalar(models, 20, true);
+}
+
+TEST(LaneProgram, RejectsProgramsThatDiffer) {
+  const std::vector<daveml::Model> mixed = {
+      daveml::Model::load(kModels / "atmospheric_simple" / "brick_aero.dml"),
+      daveml::Model::load(kModels / "atmospheric_simple" / "cannonball_aero.dml")};
+  EXPECT_THROW(daveml::LaneProgram{mixed}, daveml::ModelError);
+  EXPECT_THROW(daveml::LaneProgram{std::vector<daveml::Model>{}}, daveml::ModelError);
+}
+
+// --- packs of the sphere and brick cases --------------------------------------
+
+struct Lanes {
+  std::vector<Scenario> scenarios;
+  std::vector<Vehicle> vehicles;
+  RunSettings settings;
+  std::vector<const Scenario*> sp;
+  std::vector<const Vehicle*> vp;
+};
+
+// W Monte-Carlo samples of a case through the sweep machinery (the deltas a
+// batch would draw), materialized like the batch does.
+Lanes dispersed(const std::string& id, const std::string& integrator, double step_s, long w) {
+  sweeps::VariantSpec spec;
+  spec.name = "lanes-test";
+  spec.cases = {id};
+  spec.integrators = {integrator};
+  spec.steps_s = {step_s};
+  spec.samples = w;
+  spec.seed = 2026;
+  const bool brick = catalog().find(id).aero_model.find("brick") != std::string::npos;
+  auto add = [&](const std::string& p, double sigma) {
+    sweeps::Dispersion d;
+    d.parameter = p;
+    d.sigma = sigma;
+    spec.dispersions.push_back(d);
+  };
+  add("initial.velocity_ned_ft_s.E", 10.0);
+  add("initial.altitude_msl_ft", 50.0);
+  add("initial.euler_deg.pitch", 2.0);
+  add("initial.body_rate_deg_s.q", 1.0);
+  add("aero.CD", brick ? 0.001 : 0.01);
+  if (brick) add("aero.CMQ_DAMPING", 0.1);
+  add("inertia.XMASS", 0.01);
+  sweeps::validate(spec, catalog());
+  Lanes lanes;
+  for (const sweeps::Variant& v : sweeps::expand(spec)) {
+    auto [s, rs] = sweeps::materialize(spec, v, catalog().find(id), SIXDOF_TEST_DATA_DIR);
+    lanes.settings = resolved_settings(s, rs);
+    lanes.vehicles.push_back(load_vehicle(s, SIXDOF_TEST_DATA_DIR));
+    lanes.scenarios.push_back(std::move(s));
+  }
+  for (std::size_t l = 0; l < lanes.scenarios.size(); ++l) {
+    lanes.sp.push_back(&lanes.scenarios[l]);
+    lanes.vp.push_back(&lanes.vehicles[l]);
+  }
+  return lanes;
+}
+
+void expect_pack_equals_scalar(const Lanes& lanes) {
+  const std::vector<RunResult> packed = lanes::simulate_pack(lanes.sp, lanes.vp, lanes.settings);
+  ASSERT_EQ(packed.size(), lanes.sp.size());
+  for (std::size_t l = 0; l < packed.size(); ++l) {
+    const RunResult alone = simulate(*lanes.sp[l], *lanes.vp[l], lanes.settings);
+    // ok on both sides: the pack itself ran (a failing lane would have sent
+    // the whole pack back to the scalar path).
+    ASSERT_TRUE(alone.ok) << alone.status;
+    EXPECT_EQ(packed[l].status, alone.status);
+    EXPECT_TRUE(same_history(packed[l].history, alone.history)) << "lane " << l;
+  }
+}
+
+TEST(LanePack, Cases1To10EveryFixedStepIntegratorBitIdenticalToScalar) {
+  for (int c = 1; c <= 10; ++c) {
+    const std::string id = (c < 10 ? "atmos-0" : "atmos-") + std::to_string(c);
+    for (const char* integrator : {"euler", "rk2", "rk3", "rk4", "abm4"}) {
+      SCOPED_TRACE(id + " " + integrator);
+      // 0.02 s: 1500 steps of the 30 s cases keeps the test short; the
+      // equality does not depend on the step.
+      const Lanes lanes = dispersed(id, integrator, 0.02, lanes::kDefaultLanes);
+      // The dispersion reached every lane.
+      EXPECT_NE(lanes.scenarios[0].initial.v_EB_N_m_s, lanes.scenarios[1].initial.v_EB_N_m_s);
+      expect_pack_equals_scalar(lanes);
+    }
+  }
+}
+
+TEST(LanePack, WidthsTwoAndEightAndTheCaseStep) {
+  expect_pack_equals_scalar(dispersed("atmos-09", "rk4", 0.02, 2));
+  expect_pack_equals_scalar(dispersed("atmos-02", "rk4", 0.02, 8));
+  expect_pack_equals_scalar(dispersed("atmos-10", "rk4", 0.0, 4));  // the case's own 5 ms step
+}
+
+TEST(LanePack, AFailingLaneGetsItsScalarStatusAndTheOthersTheirResults) {
+  Lanes lanes = dispersed("atmos-09", "rk4", 0.02, 4);
+  // Lane 2 starts 4.9 km below sea level going down at 1 km/s: it leaves the
+  // US 1976 range (-5 km) within the first second.
+  lanes.scenarios[2].initial.position.h_m = -4900.0;
+  lanes.scenarios[2].initial.v_EB_N_m_s = Vector3(0.0, 0.0, 1000.0);
+  const std::vector<RunResult> packed = lanes::simulate_pack(lanes.sp, lanes.vp, lanes.settings);
+  for (std::size_t l = 0; l < packed.size(); ++l) {
+    const RunResult alone = simulate(*lanes.sp[l], *lanes.vp[l], lanes.settings);
+    EXPECT_EQ(alone.ok, l != 2) << alone.status;
+    EXPECT_EQ(packed[l].ok, alone.ok);
+    EXPECT_EQ(packed[l].status, alone.status);
+    EXPECT_TRUE(same_history(packed[l].history, alone.history)) << "lane " << l;
+  }
+}
+
+TEST(LanePack, EligibilityKeepsAdaptiveLagAndOtherFlightsScalar) {
+  RunSettings rs;
+  EXPECT_TRUE(lanes::lane_eligible(catalog().find("atmos-09"), rs));
+  rs.integrator = IntegratorKind::DormandPrince54;
+  EXPECT_FALSE(lanes::lane_eligible(catalog().find("atmos-09"), rs));
+  rs.integrator = IntegratorKind::Rk4;
+  rs.recording_lag_steps = 1;
+  EXPECT_FALSE(lanes::lane_eligible(catalog().find("atmos-09"), rs));
+  rs.recording_lag_steps = 0;
+  EXPECT_FALSE(lanes::lane_eligible(catalog().find("atmos-11"), rs));  // F-16
+  EXPECT_FALSE(lanes::lane_eligible(catalog().find("orbit-01"), rs));
+  EXPECT_FALSE(lanes::lane_compatible(catalog().find("atmos-09"), catalog().find("atmos-10")));
+  // A pack of two different cases is refused, not run.
+  Lanes a = dispersed("atmos-09", "rk4", 0.02, 2), b = dispersed("atmos-02", "rk4", 0.02, 2);
+  const std::vector<const Scenario*> sp = {a.sp[0], b.sp[0]};
+  const std::vector<const Vehicle*> vp = {a.vp[0], b.vp[0]};
+  EXPECT_THROW(lanes::simulate_pack(sp, vp, a.settings), std::invalid_argument);
+}
+
+// --- the batch engine -----------------------------------------------------------
+
+TEST(LanePacks, PlanCoversEveryVariantOncePackingOnlyCompatibleOnes) {
+  sweeps::VariantSpec spec;
+  spec.cases = {"atmos-09", "atmos-11"};
+  spec.integrators = {"rk4", "dp54"};
+  spec.samples = 10;
+  spec.seed = 1;
+  const std::vector<sweeps::Variant> variants = sweeps::expand(spec);
+  std::vector<std::size_t> all(variants.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+  const auto units = batch::plan_work_units(variants, all, catalog(), 4);
+  std::vector<int> seen(variants.size(), 0);
+  std::size_t packs = 0;
+  for (const auto& u : units) {
+    for (std::size_t i : u) ++seen[i];
+    if (u.size() == 1) continue;
+    ++packs;
+    ASSERT_EQ(u.size(), 4u);
+    for (std::size_t i : u) {
+      EXPECT_EQ(variants[i].case_id, "atmos-09");
+      EXPECT_EQ(variants[i].integrator, "rk4");
+    }
+  }
+  EXPECT_EQ(seen, std::vector<int>(variants.size(), 1));
+  EXPECT_EQ(packs, 2u);  // 10 rk4 samples of case 9: two packs of 4, two alone
+  EXPECT_EQ(batch::plan_work_units(variants, all, catalog(), 1).size(), variants.size());
+}
+
+TEST(LanePacks, MonteCarloStoreIsTheSameWithAndWithoutLanes) {
+  const fs::path d = fs::temp_directory_path() / ("sixdof_lanes_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  // rk4 and euler packs of case 9 and 2 plus adaptive dp54 variants (scalar),
+  // 9 samples: packs of 4 and a remainder alone; one sample fails (below the
+  // 1000 m table's range, which starts at sea level).
+  const std::string text = R"(name = "lanes"
+cases = ["atmos-09", "atmos-02"]
+[grid]
+integrator = ["rk4", "euler", "dp54"]
+step_s = [0.05]
+atmosphere = ["table-1000m"]
+[monte_carlo]
+samples = 9
+seed = 3
+[[monte_carlo.dispersion]]
+parameter = "initial.velocity_ned_ft_s.E"
+distribution = "normal"
+sigma = 10.0
+[[monte_carlo.dispersion]]
+parameter = "initial.altitude_msl_ft"
+distribution = "uniform"
+low = -40.0
+high = 160.0
+[[monte_carlo.dispersion]]
+parameter = "aero.CD"
+distribution = "normal"
+sigma = 0.001
+)";
+  std::ofstream(d / "lanes.toml") << text;
+  const sweeps::VariantSpec spec = sweeps::read_variant_spec(d / "lanes.toml", catalog());
+  batch::BatchOptions with, without;
+  with.quiet = without.quiet = true;
+  with.threads = without.threads = 2;
+  without.lanes = 1;
+  const batch::BatchReport a = batch::run_batch(spec, catalog(), SIXDOF_TEST_DATA_DIR, d / "lanes.h5", with);
+  const batch::BatchReport b = batch::run_batch(spec, catalog(), SIXDOF_TEST_DATA_DIR, d / "scalar.h5", without);
+  EXPECT_GT(a.failed, 0u);  // the failure path is part of what is compared
+  EXPECT_LT(a.failed, a.variants);
+  EXPECT_EQ(a.failed, b.failed);
+  // (rk4, euler) x (case 9, case 2) x 2 packs of 4 lanes; dp54, the remainders
+  // and the first variant of each case (run first for the store layout) alone.
+  EXPECT_EQ(a.in_lane_packs, 32u);
+  EXPECT_EQ(b.in_lane_packs, 0u);
+  std::string diff;
+  EXPECT_TRUE(batch::results_equal(d / "lanes.h5", d / "scalar.h5", &diff)) << diff;
+  fs::remove_all(d);
+}
+
+}  // namespace

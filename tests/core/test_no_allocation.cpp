@@ -9,6 +9,7 @@
 #include <new>
 #include <vector>
 
+#include "core/lanes/atmospheric_pack_flight.hpp"
 #include "core/scenario/aircraft_flight.hpp"
 #include "core/scenario/simulation.hpp"
 #include "reference/catalog.hpp"
@@ -16,6 +17,11 @@
 namespace {
 std::atomic<long> g_allocations{0};
 }
+
+// The replacements below pair malloc with free; when GCC inlines them into
+// library code it sees free() on memory from "operator new" and warns
+// (a false positive for a replaced operator new).
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 
 void* operator new(std::size_t n) {
   ++g_allocations;
@@ -53,7 +59,9 @@ long allocations_in_steps(Flight& flight, typename Flight::State x) {
 
 TEST(NoAllocation, TheCounterCounts) {
   const long before = g_allocations.load();
-  std::vector<double>* v = new std::vector<double>(10);
+  // volatile: the pointer escapes, so the compiler cannot elide the
+  // new/delete pair (GCC may, depending on what else it inlines here).
+  std::vector<double>* volatile v = new std::vector<double>(10);
   delete v;
   EXPECT_GE(g_allocations.load() - before, 2);  // the vector object and its buffer
 }
@@ -72,4 +80,15 @@ TEST(NoAllocation, SphereAndBrickStepLoop) {
     AtmosphericFlight flight(s, v, RunSettings{});
     EXPECT_EQ(allocations_in_steps(flight, flight.initial_state()), 0) << id;
   }
+}
+
+TEST(NoAllocation, LanePackStepLoop) {
+  // A pack of four case-9 variants (core/lanes/): the SoA state, the lane
+  // DAVE-ML workspace and the per-lane observations are all made up front.
+  const Scenario& s = catalog().find("atmos-09");
+  const Vehicle v = load_vehicle(s, SIXDOF_TEST_DATA_DIR);
+  const std::vector<const Scenario*> sp(4, &s);
+  const std::vector<const Vehicle*> vp(4, &v);
+  lanes::AtmosphericPack<4> pack(sp, vp, RunSettings{});
+  EXPECT_EQ(allocations_in_steps(pack, pack.initial_state()), 0);
 }

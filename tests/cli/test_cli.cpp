@@ -9,6 +9,7 @@
 #include <fstream>
 #include <string>
 
+#include "batch/batch_store.hpp"
 #include "outputs/hdf5_store.hpp"
 #include "reference/nesc_csv.hpp"
 
@@ -135,4 +136,23 @@ TEST(Cli, BadOptionValueIsOneClearError) {
   const Outcome o = run_cli("run atmos-01 -o /tmp/unused " + kData + " --atmosphere table-0m");
   EXPECT_EQ(o.exit_code, 2);
   EXPECT_NE(o.output.find("atmosphere form 'table-0m'"), std::string::npos) << o.output;
+}
+
+TEST(Cli, McRunsLanePacksByDefaultAndNoLanesGivesTheSameStore) {
+  const fs::path d = fresh_dir("lanes");
+  fs::create_directories(d);
+  std::ofstream(d / "s.toml") << "name = \"cli-lanes\"\ncases = [\"atmos-09\"]\n[grid]\nintegrator = [\"rk4\"]\n"
+                                 "step_s = [0.05]\n[monte_carlo]\nsamples = 9\nseed = 5\n[[monte_carlo.dispersion]]\n"
+                                 "parameter = \"initial.velocity_ned_ft_s.E\"\ndistribution = \"normal\"\nsigma = 10.0\n";
+  const Outcome a = run_cli("mc " + (d / "s.toml").string() + " -q " + kData + " -o " + (d / "a.h5").string());
+  const Outcome b =
+      run_cli("mc " + (d / "s.toml").string() + " -q --no-lanes " + kData + " -o " + (d / "b.h5").string());
+  EXPECT_EQ(a.exit_code, 0) << a.output;
+  EXPECT_EQ(b.exit_code, 0) << b.output;
+  // Sample 0 runs first (it fixes the store layout); samples 1-8 make two packs of 4.
+  EXPECT_NE(a.output.find("8 in lane packs"), std::string::npos) << a.output;
+  EXPECT_NE(b.output.find("0 in lane packs"), std::string::npos) << b.output;
+  std::string diff;
+  EXPECT_TRUE(sixdof::batch::results_equal(d / "a.h5", d / "b.h5", &diff)) << diff;
+  fs::remove_all(d);
 }

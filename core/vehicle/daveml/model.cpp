@@ -31,15 +31,18 @@ double root(double x, double n) {
 }
 
 // Multilinear lookup with per-dimension interpolation modes (DAVEML.md §2.9).
-// ws[slot * stride]: stride 1 for a scalar workspace, W for lane 0 of a
-// structure-of-arrays workspace (LaneProgram) offset by the lane.
-double lookup(const Model::Impl& m, const Table& t, const double* ws, std::size_t stride) {
+// Reads ws[slot * kStride]: 1 for a scalar workspace, W for a lane of a
+// structure-of-arrays workspace (LaneProgram: ws offset by the lane). A
+// template so that the scalar instance compiles as it did before the lanes,
+// inlined into execute().
+template <std::size_t kStride>
+[[gnu::always_inline]] inline double lookup(const Model::Impl& m, const Table& t, const double* ws) {
   std::array<double, kMaxTableDims> weight;
   std::array<std::int32_t, kMaxTableDims> step;
   std::int32_t base = t.data_offset;
   for (int d = 0; d < t.n_dims; ++d) {
     const TableDim& dim = m.dims[static_cast<std::size_t>(t.dim_begin + d)];
-    double x = ws[static_cast<std::size_t>(dim.input_slot) * stride];
+    double x = ws[static_cast<std::size_t>(dim.input_slot) * kStride];
     if (std::isnan(x)) return kNaN;
     x = std::max(x, dim.min_attr);
     x = std::min(x, dim.max_attr);
@@ -91,7 +94,9 @@ double lookup(const Model::Impl& m, const Table& t, const double* ws, std::size_
 // The value of one arithmetic/logic instruction: the single definition of the
 // semantics, shared by the scalar and the lane evaluator (so each lane of a
 // LaneProgram computes exactly what execute() computes).
-inline double apply_op(Op op, double a, double b) {
+// Always inlined: as a call per instruction the scalar evaluator would be
+// about 20 % slower (callgrind, F-16 models).
+[[gnu::always_inline]] inline double apply_op(Op op, double a, double b) {
   switch (op) {
     case Op::Copy: return a;
     case Op::Neg: return -a;
@@ -163,7 +168,7 @@ void execute(const Model::Impl& m, double* ws) {
     // Control flow and table lookups do not take two slot operands.
     if (in.op >= Op::JumpIfFalse) {
       if (in.op == Op::Table)
-        ws[in.dst] = lookup(m, m.tables[static_cast<std::size_t>(in.a)], ws, 1);
+        ws[in.dst] = lookup<1>(m, m.tables[static_cast<std::size_t>(in.a)], ws);
       else if (in.op == Op::Jump || ws[in.a] == 0.0)
         pc = static_cast<std::size_t>(in.dst);
       continue;
@@ -253,7 +258,7 @@ bool execute_lanes(const Model::Impl& m, double* ws) {
     if (in.op >= Op::JumpIfFalse) {
       if (in.op == Op::Table) {
         const Table& t = m.tables[static_cast<std::size_t>(in.a)];
-        for (int l = 0; l < W; ++l) d[l] = lookup(m, t, ws + l, W);
+        for (int l = 0; l < W; ++l) d[l] = lookup<W>(m, t, ws + l);
       } else if (in.op == Op::Jump) {
         pc = static_cast<std::size_t>(in.dst);
       } else {

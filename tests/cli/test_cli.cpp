@@ -165,6 +165,8 @@ TEST(Cli, TrimPrintsTheThreeDefinitionsAndSimFivesPitch) {
   const Outcome bad = run_cli("trim atmos-09 " + kData);
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.output.find("not an aircraft case"), std::string::npos) << bad.output;
+}
+
 TEST(Cli, McRunsLanePacksByDefaultAndNoLanesGivesTheSameStore) {
   const fs::path d = fresh_dir("lanes");
   fs::create_directories(d);

@@ -19,6 +19,11 @@ find_package(pugixml REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 pkg_check_modules(ERFA REQUIRED IMPORTED_TARGET erfa)
+# Optional: MPI (OpenMPI) to share batches across ranks (docs/batch.md, "Running under MPI").
+option(SIXDOF_WITH_MPI "Build the MPI batch engine when an MPI library is found" ON)
+if(SIXDOF_WITH_MPI)
+  find_package(MPI COMPONENTS C)
+endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 

@@ -18,6 +18,7 @@
 
 #include "batch/batch_store.hpp"
 #include "batch/progress.hpp"
+#include "batch/shards.hpp"
 #include "core/scenario/run.hpp"
 #include "reference/catalog.hpp"
 #include "reference/comparison.hpp"
@@ -139,6 +140,7 @@ BatchReport run_batch(const sweeps::VariantSpec& spec, const reference::Catalog&
   if (options.resume && fs::exists(store_file)) {
     if (BatchStore::is_complete(store_file)) throw StoreError(store_file.string() + ": already complete; nothing to resume");
     store.emplace(BatchStore::open_for_resume(store_file, spec.source_text));
+    absorb_shards(*store, store_file);  // what the ranks of an interrupted MPI run finished
     status = store->statuses();
     if (status.size() != variants.size()) throw StoreError(store_file.string() + ": variant count differs from the spec");
   } else {
@@ -162,6 +164,7 @@ BatchReport run_batch(const sweeps::VariantSpec& spec, const reference::Catalog&
     for (const sweeps::Dispersion& d : spec.dispersions) header.dispersion_parameters.push_back(d.parameter);
     std::vector<VariantRow> rows;
     for (const sweeps::Variant& v : variants) rows.push_back(row_of(v));
+    remove_shards(store_file);
     store.emplace(BatchStore::create(store_file, header, rows, layouts));
     for (Finished& f : probes) {
       store->write_data(f.index, f.result.history);
@@ -222,15 +225,20 @@ BatchReport run_batch(const sweeps::VariantSpec& spec, const reference::Catalog&
     }
   });
 
-  tbb::parallel_for(std::size_t{0}, pending.size(), [&](std::size_t k) {
+  auto run_variant = [&](std::size_t i) {
     if (writer_failed) return;
-    auto f = std::make_shared<Finished>(run_one(spec, variants[pending[k]], catalog, data_dir));
+    auto f = std::make_shared<Finished>(run_one(spec, variants[i], catalog, data_dir));
     queue.push(std::move(f));
-  });
+  };
+  if (options.partition)
+    options.partition->run(*store, pending, run_variant);
+  else
+    tbb::parallel_for(std::size_t{0}, pending.size(), [&](std::size_t k) { run_variant(pending[k]); });
   queue.push(nullptr);
   writer.join();
   if (writer_error) std::rethrow_exception(writer_error);
   progress.finish();
+  if (options.partition && !options.partition->finish(store, done, failed)) return {};
 
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::ostringstream wall;

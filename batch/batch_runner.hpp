@@ -4,6 +4,7 @@
 // progress display, --resume, and the CSV summaries at the end.
 #pragma once
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -15,6 +16,23 @@ class Catalog;
 
 namespace sixdof::batch {
 
+class BatchStore;
+
+// Shares a batch among processes (batch/mpi_batch.hpp: MPI ranks). Without
+// one, this process runs every pending variant.
+class BatchPartition {
+ public:
+  virtual ~BatchPartition() = default;
+  // Calls run_variant(index) in parallel (oneTBB) for this process's share
+  // of the batch; `pending` is the store's pending variants.
+  virtual void run(BatchStore& store, const std::vector<std::size_t>& pending,
+                   const std::function<void(std::size_t)>& run_variant) = 0;
+  // After this process's results are stored. The coordinator gathers the
+  // others' results into its store, updates the counts and returns true (it
+  // finalizes); the others close their store and return false.
+  virtual bool finish(std::optional<BatchStore>& store, std::size_t& done, std::size_t& failed) = 0;
+};
+
 struct BatchOptions {
   int threads = 0;              // 0: all cores
   bool quiet = false;
@@ -22,10 +40,12 @@ struct BatchOptions {
   std::optional<long> sample;   // run only this Monte-Carlo sample (all grid points)
   std::string sixdof_version = "?";
   std::string git_revision = "?";
+  BatchPartition* partition = nullptr;  // under MPI (batch/mpi_batch.hpp)
 };
 
 struct BatchReport {
   std::size_t variants = 0, ran = 0, ok = 0, failed = 0;
+  std::size_t ran_by_other_ranks = 0;  // of `ran`, under MPI (batch/mpi_batch.hpp)
   double wall_s = 0.0;
   std::filesystem::path store, summary_csv, stats_csv;
 };

@@ -252,6 +252,8 @@ void copy_compressed(const Api& api, hid_t src, hid_t dst) {
   }
 }
 
+std::vector<StoredVariant> read_variants_of(const Api& api, hid_t fid);
+
 }  // namespace
 
 struct BatchStore::Impl {
@@ -502,6 +504,91 @@ void BatchStore::finalize(const std::vector<std::pair<std::string, std::string>>
   sixdof::detail::write_file_atomically(impl_->file, image.data(), image.size(), "batch store");
 }
 
+BatchStore BatchStore::create_shard(const std::filesystem::path& shard) {
+  const Api& api = impl_->api;
+  const hid_t f = impl_->fid.get();
+  StoreHeader h;
+  h.sixdof_version = read_string_attribute(api, f, "sixdof_version");
+  h.git_revision = read_string_attribute(api, f, "git_revision");
+  h.spec_name = read_string_attribute(api, f, "spec_name");
+  h.spec_toml = read_string_attribute(api, f, "spec_toml");
+  h.master_seed = std::stoull(read_string_attribute(api, f, "master_seed"));
+  {
+    Id dg = api.open_group(f, "results/variants/dispersed");
+    h.dispersion_parameters = link_names(api, dg.get());
+  }
+  std::vector<VariantRow> rows;
+  for (StoredVariant& v : read_variants_of(api, f)) rows.push_back(std::move(v.row));
+  std::vector<CaseLayout> layouts;
+  for (std::size_t b = 0; b < impl_->blocks.size(); ++b) {
+    CaseLayout c{impl_->case_of_block[b], impl_->signals_of_block[b], {}, {}};
+    for (const Id& ds : impl_->blocks[b].signals) c.units.push_back(read_string_attribute(api, ds.get(), "units"));
+    Id cg = api.open_group(f, "results/cases/" + c.case_id);
+    c.time_s = read_numbers<double>(api, cg.get(), "time", H5T_NATIVE_DOUBLE);
+    layouts.push_back(std::move(c));
+  }
+  return create(shard, h, rows, layouts);
+}
+
+std::size_t BatchStore::absorb(const std::filesystem::path& shard) {
+  const Api sa(shard.string());
+  Id sf(sa.id(H5Fopen(shard.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), "opening the shard (delete it to rerun its variants)"),
+        H5Fclose);
+  if (read_string_attribute(sa, sf.get(), "format") != kFormat) sa.fail("not a sixdof batch store");
+  if (read_string_attribute(sa, sf.get(), "spec_toml") != read_string_attribute(impl_->api, impl_->fid.get(), "spec_toml"))
+    sa.fail("a shard of another batch: its spec differs from " + impl_->file.string() + "'s");
+  Id svg = sa.open_group(sf.get(), "results/variants");
+  const auto shard_status = read_numbers<std::int32_t>(sa, svg.get(), "status", H5T_NATIVE_INT32);
+  const auto shard_message = read_strings(sa, svg.get(), "message");
+  if (shard_status.size() != impl_->block_of_variant.size())
+    sa.fail("has " + std::to_string(shard_status.size()) + " variants, " + impl_->file.string() + " has " +
+            std::to_string(impl_->block_of_variant.size()));
+  const std::vector<VariantStatus> own = statuses();
+  std::vector<std::size_t> taken;
+  for (std::size_t i = 0; i < own.size(); ++i)
+    if (own[i] == VariantStatus::Pending && shard_status[i] != static_cast<std::int32_t>(VariantStatus::Pending))
+      taken.push_back(i);
+  // The shard's signal datasets, opened once per case block (and checked to have this store's shape).
+  std::vector<std::vector<Id>> shard_signals(impl_->blocks.size());
+  std::vector<double> row_values;
+  for (std::size_t i : taken) {
+    const std::size_t b = impl_->block_of_variant[i];
+    Impl::Block& block = impl_->blocks[b];
+    if (shard_signals[b].empty()) {
+      Id sg = sa.open_group(sf.get(), "results/cases/" + impl_->case_of_block[b] + "/signals");
+      for (std::size_t k = 0; k < block.signals.size(); ++k) {
+        Id ds = sa.open_dataset(sg.get(), impl_->signals_of_block[b][k]);
+        Id s1(sa.id(H5Dget_space(ds.get()), "dataspace"), H5Sclose), s2(sa.id(H5Dget_space(block.signals[k].get()), "dataspace"), H5Sclose);
+        hsize_t d1[2] = {0, 0}, d2[2] = {0, 0};
+        if (H5Sget_simple_extent_ndims(s1.get()) != 2 || H5Sget_simple_extent_dims(s1.get(), d1, nullptr) < 0 ||
+            H5Sget_simple_extent_dims(s2.get(), d2, nullptr) < 0 || d1[0] != d2[0] || d1[1] != d2[1])
+          sa.fail("signal " + impl_->signals_of_block[b][k] + " of case " + impl_->case_of_block[b] +
+                  " has another shape than in " + impl_->file.string());
+        shard_signals[b].push_back(std::move(ds));
+      }
+    }
+    const hsize_t start[2] = {impl_->row_of_variant[i], 0}, count[2] = {1, block.times};
+    row_values.resize(block.times);
+    for (std::size_t k = 0; k < block.signals.size(); ++k) {
+      Id mspace(sa.id(H5Screate_simple(2, count, nullptr), "dataspace"), H5Sclose);
+      Id from(sa.id(H5Dget_space(shard_signals[b][k].get()), "dataspace"), H5Sclose);
+      sa.ok(H5Sselect_hyperslab(from.get(), H5S_SELECT_SET, start, nullptr, count, nullptr), "selection");
+      sa.ok(H5Dread(shard_signals[b][k].get(), H5T_NATIVE_DOUBLE, mspace.get(), from.get(), H5P_DEFAULT, row_values.data()),
+            "reading variant " + std::to_string(i));
+      Id to(impl_->api.id(H5Dget_space(block.signals[k].get()), "dataspace"), H5Sclose);
+      impl_->api.ok(H5Sselect_hyperslab(to.get(), H5S_SELECT_SET, start, nullptr, count, nullptr), "selection");
+      impl_->api.ok(H5Dwrite(block.signals[k].get(), H5T_NATIVE_DOUBLE, mspace.get(), to.get(), H5P_DEFAULT,
+                             row_values.data()),
+                    "writing variant " + std::to_string(i) + " from " + shard.string());
+    }
+  }
+  // As the writer does: the statuses become durable only after the data.
+  flush();
+  for (std::size_t i : taken) write_status(i, static_cast<VariantStatus>(shard_status[i]), shard_message[i]);
+  flush();
+  return taken.size();
+}
+
 std::vector<std::string> read_dispersion_parameters(const std::filesystem::path& file) {
   const Api api(file.string());
   Id fid(api.id(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), "opening the store"), H5Fclose);
@@ -512,7 +599,12 @@ std::vector<std::string> read_dispersion_parameters(const std::filesystem::path&
 std::vector<StoredVariant> read_variants(const std::filesystem::path& file) {
   const Api api(file.string());
   Id fid(api.id(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), "opening the store"), H5Fclose);
-  Id vg = api.open_group(fid.get(), "results/variants");
+  return read_variants_of(api, fid.get());
+}
+
+namespace {
+std::vector<StoredVariant> read_variants_of(const Api& api, hid_t fid) {
+  Id vg = api.open_group(fid, "results/variants");
   const auto cases = read_strings(api, vg.get(), "case");
   const auto integ = read_strings(api, vg.get(), "integrator");
   const auto atm = read_strings(api, vg.get(), "atmosphere");
@@ -537,6 +629,7 @@ std::vector<StoredVariant> read_variants(const std::filesystem::path& file) {
   }
   return out;
 }
+}  // namespace
 
 std::vector<std::string> read_case_ids(const std::filesystem::path& file) {
   const Api api(file.string());

@@ -86,6 +86,15 @@ class BatchStore {
   // the given /run attributes. The store object is unusable afterwards.
   void finalize(const std::vector<std::pair<std::string, std::string>>& run_attributes);
 
+  // Shards (batch/shards.hpp): an empty store of the same batch (same
+  // header, variants and case layouts, every variant pending) that another
+  // process fills; absorb() copies into this store the variants finished in
+  // such a shard and pending here (data, flush, then statuses, flush) and
+  // returns how many. A shard of another batch (different spec text or
+  // shape) is a StoreError naming it.
+  BatchStore create_shard(const std::filesystem::path& shard);
+  std::size_t absorb(const std::filesystem::path& shard);
+
   struct Impl;
 
  private:

@@ -18,6 +18,9 @@ struct CaseRun {
   RunResult result;
 };
 
+// One case; a failure (any exception) becomes the run's status.
+CaseRun run_case(const Scenario& scenario, const RunSettings& settings, const std::filesystem::path& data_dir);
+
 std::vector<CaseRun> run_cases(const std::vector<const Scenario*>& scenarios, const RunSettings& settings,
                                const std::filesystem::path& data_dir);
 

@@ -5,6 +5,9 @@
 
 #include "batch/batch_runner.hpp"
 #include "batch/batch_store.hpp"
+#ifdef SIXDOF_HAVE_MPI
+#include "batch/mpi_batch.hpp"
+#endif
 #include "cli/commands.hpp"
 #include "outputs/nesc_csv_writer.hpp"
 #include "reference/catalog.hpp"
@@ -52,9 +55,21 @@ int cmd_batch(const CommonOptions& opt, const BatchCommandOptions& b) {
   options.sample = b.sample;
   options.sixdof_version = SIXDOF_VERSION;
   options.git_revision = SIXDOF_GIT_REVISION;
-  const batch::BatchReport r = batch::run_batch(spec, catalog, data_dir, b.out, options);
+  std::optional<batch::BatchReport> report;
+#ifdef SIXDOF_HAVE_MPI
+  std::optional<batch::mpi::Session> mpi;  // under mpirun the ranks share the batch; rank 0 reports
+  if (batch::mpi::launched()) mpi.emplace();
+  if (mpi && mpi->size() > 1) {
+    report = batch::mpi::run_batch(*mpi, spec, catalog, data_dir, b.out, options);
+    if (!report) return 0;
+  }
+#endif
+  if (!report) report = batch::run_batch(spec, catalog, data_dir, b.out, options);
+  const batch::BatchReport& r = *report;
   std::cout << r.variants << " variants (" << r.ran << " run now), " << r.ok << " ok, " << r.failed << " failed, "
-            << r.wall_s << " s wall\n  store    " << r.store.string() << "\n  summary  " << r.summary_csv.string()
+            << r.wall_s << " s wall";
+  if (r.ran_by_other_ranks) std::cout << ", " << r.ran_by_other_ranks << " of them on the other MPI ranks";
+  std::cout << "\n  store    " << r.store.string() << "\n  summary  " << r.summary_csv.string()
             << "\n";
   if (!r.stats_csv.empty()) std::cout << "  stats    " << r.stats_csv.string() << "\n";
   return r.failed ? 1 : 0;

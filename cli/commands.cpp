@@ -9,6 +9,9 @@
 #include <sstream>
 
 #include "batch/case_runner.hpp"
+#ifdef SIXDOF_HAVE_MPI
+#include "batch/mpi_batch.hpp"
+#endif
 #include "core/math/units.hpp"
 #include "core/scenario/aircraft_flight.hpp"
 #include "core/vehicle/daveml/model.hpp"
@@ -113,7 +116,17 @@ int run_and_report(const CommonOptions& opt, const std::vector<const Scenario*>&
   const RunSettings settings = run_settings(opt);
   if (out) make_out_dir(*out);
   const auto t0 = std::chrono::steady_clock::now();
-  const std::vector<batch::CaseRun> runs = batch::run_cases(scenarios, settings, data_dir);
+  std::optional<std::vector<batch::CaseRun>> shared_runs;
+#ifdef SIXDOF_HAVE_MPI
+  std::optional<batch::mpi::Session> mpi;  // under mpirun the ranks share the cases; rank 0 writes and reports
+  if (batch::mpi::launched()) mpi.emplace();
+  if (mpi && mpi->size() > 1) {
+    shared_runs = batch::mpi::run_cases(*mpi, scenarios, settings, data_dir);
+    if (!shared_runs) return 0;
+  }
+#endif
+  const std::vector<batch::CaseRun> runs =
+      shared_runs ? std::move(*shared_runs) : batch::run_cases(scenarios, settings, data_dir);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   int failed = 0;

@@ -19,6 +19,7 @@
 #include "batch/batch_store.hpp"
 #include "batch/lane_packs.hpp"
 #include "batch/progress.hpp"
+#include "batch/shards.hpp"
 #include "core/scenario/run.hpp"
 #include "reference/catalog.hpp"
 #include "reference/comparison.hpp"
@@ -140,6 +141,7 @@ BatchReport run_batch(const sweeps::VariantSpec& spec, const reference::Catalog&
   if (options.resume && fs::exists(store_file)) {
     if (BatchStore::is_complete(store_file)) throw StoreError(store_file.string() + ": already complete; nothing to resume");
     store.emplace(BatchStore::open_for_resume(store_file, spec.source_text));
+    absorb_shards(*store, store_file);  // what the ranks of an interrupted MPI run finished
     status = store->statuses();
     if (status.size() != variants.size()) throw StoreError(store_file.string() + ": variant count differs from the spec");
   } else {
@@ -163,6 +165,7 @@ BatchReport run_batch(const sweeps::VariantSpec& spec, const reference::Catalog&
     for (const sweeps::Dispersion& d : spec.dispersions) header.dispersion_parameters.push_back(d.parameter);
     std::vector<VariantRow> rows;
     for (const sweeps::Variant& v : variants) rows.push_back(row_of(v));
+    remove_shards(store_file);
     store.emplace(BatchStore::create(store_file, header, rows, layouts));
     for (Finished& f : probes) {
       store->write_data(f.index, f.result.history);
@@ -224,24 +227,32 @@ BatchReport run_batch(const sweeps::VariantSpec& spec, const reference::Catalog&
   });
 
   // Eligible variants run in lane packs (lane_packs.hpp), the rest alone.
-  const std::vector<std::vector<std::size_t>> units = plan_work_units(variants, pending, catalog, options.lanes);
   std::atomic<std::size_t> in_lane_packs{0};
-  tbb::parallel_for(std::size_t{0}, units.size(), [&](std::size_t k) {
+  auto run_unit = [&](const std::vector<std::size_t>& unit) {
     if (writer_failed) return;
     std::optional<std::vector<RunResult>> pack;
-    if (units[k].size() > 1) pack = run_lane_pack(spec, variants, units[k], catalog, data_dir);
-    if (pack) in_lane_packs += units[k].size();
-    for (std::size_t j = 0; j < units[k].size(); ++j) {
-      const sweeps::Variant& v = variants[units[k][j]];
+    if (unit.size() > 1) pack = run_lane_pack(spec, variants, unit, catalog, data_dir);
+    if (pack) in_lane_packs += unit.size();
+    for (std::size_t j = 0; j < unit.size(); ++j) {
+      const sweeps::Variant& v = variants[unit[j]];
       auto f = std::make_shared<Finished>(pack ? Finished{v.index, std::move((*pack)[j])}
                                                : run_one(spec, v, catalog, data_dir));
       queue.push(std::move(f));
     }
-  });
+  };
+  if (options.partition) {
+    // Under MPI the dispenser hands out single variants (batch/mpi_batch.hpp):
+    // they run on the scalar path.
+    options.partition->run(*store, pending, [&](std::size_t i) { run_unit({i}); });
+  } else {
+    const std::vector<std::vector<std::size_t>> units = plan_work_units(variants, pending, catalog, options.lanes);
+    tbb::parallel_for(std::size_t{0}, units.size(), [&](std::size_t k) { run_unit(units[k]); });
+  }
   queue.push(nullptr);
   writer.join();
   if (writer_error) std::rethrow_exception(writer_error);
   progress.finish();
+  if (options.partition && !options.partition->finish(store, done, failed)) return {};
 
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::ostringstream wall;

@@ -5,6 +5,7 @@ pkgs=(build-essential cmake pkg-config libeigen3-dev libtbb-dev libhdf5-dev libc
       libpugixml-dev libtomlplusplus-dev libgtest-dev)
 pkgs+=(liberfa-dev)  # ERFA: time scales, IAU-76/80 Earth orientation, Sun/Moon ephemeris (orbital cases)
 pkgs+=(chromium)     # headless browser for the HTML report test (tests/report)
+pkgs+=(libopenmpi-dev openmpi-bin)  # optional for the build; batches under mpirun and their tests
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -10,6 +10,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <tuple>
 #include <stdexcept>
 
 #include "core/scenario/run.hpp"
@@ -65,6 +66,24 @@ std::vector<Choice> candidate_choices(const Scenario& scenario, const RunSetting
     c.push_back(atmosphere_choice("table-2000m", "atmosphere table, 2000 m breakpoints"));
     c.push_back(atmosphere_choice(first_1000m_then_500m_form(), "atmosphere table, 1000 m then 500 m breakpoints"));
     c.push_back(atmosphere_choice("table-1000m-500m", "atmosphere table, 1000 m breakpoints to 11 km then 500 m"));
+  }
+  if (scenario.rocket) {
+    // Case 17 (docs/case17.md): what sits above 86 km, on top of any atmosphere
+    // choice (applied after it), and the J-dot omega term of Euler's equation.
+    for (const auto& [above, suffix, words] :
+         {std::tuple{Above86km::Vacuum, "+vacuum-above-86km", "no atmosphere above 86 km (vacuum)"},
+          std::tuple{Above86km::Isothermal, "+isothermal-above-86km", "isothermal atmosphere above 86 km"}})
+      c.push_back({"upper atmosphere", std::string("--atmosphere <form>") + suffix, words, [above](Scenario&, RunSettings& s) {
+                     s.atmosphere = s.atmosphere.with_above_86km(above);
+                     return true;
+                   }});
+    for (const auto& [k, name, words] :
+         {std::tuple{InertiaRateTerm::Half, "half", "inertia-rate term -1/2 J-dot omega in Euler's equation"},
+          std::tuple{InertiaRateTerm::Full, "full", "inertia-rate term -J-dot omega in Euler's equation"}})
+      c.push_back({"inertia rate", std::string("--inertia-rate-term ") + name, words, [k](Scenario&, RunSettings& s) {
+                     s.rocket.inertia_rate = k;
+                     return true;
+                   }});
   }
   if (baseline.gravity_direction == GravityDirection::FullVector && scenario.gravitation == GravitationModel::J2)
     c.push_back({"gravity", "--gravity-direction geocentric", "gravity along geocentric radius", [](Scenario&, RunSettings& s) {

@@ -201,5 +201,26 @@ TEST_F(ExplainPaper, Case11GeocentricGravityAndZeroRateTrim) {
   }
 }
 
+// Case 17: SIM 04/05 record zero density above 86 km and their pitch rate
+// grows as J^-1/2 in the stage-2 burn (docs/case17.md, found by hand from the
+// records); explain must name both choices for both SIMs on its own, from
+// their sampled records (first and last samples) and SIM 06's full one.
+TEST(ExplainRocket, Case17SimFourAndFiveVacuumAboveEightySixKmAndHalfJdotOmega) {
+  const Scenario& s = catalog().find("atmos-17");
+  const auto sims = reference::load_reference_sims(SIXDOF_TEST_DATA_DIR, *s.nesc_folder, true);
+  const sweeps::CaseExplanation e = sweeps::explain_case(s, sims, SIXDOF_TEST_DATA_DIR);
+  ASSERT_TRUE(e.explained) << e.note;
+  for (const char* id : {"04", "05"}) {
+    const auto* sim = find_sim(e, id);
+    ASSERT_NE(sim, nullptr) << id;
+    EXPECT_TRUE(contains(sim->summary, "no atmosphere above 86 km (vacuum)")) << id << ": " << sim->summary;
+    EXPECT_TRUE(contains(sim->summary, "inertia-rate term -1/2 J-dot omega")) << id << ": " << sim->summary;
+  }
+  // Control: SIM 06's records keep T and a at their 86 km values (isothermal), not vacuum.
+  const auto* sim6 = find_sim(e, "06");
+  ASSERT_NE(sim6, nullptr);
+  EXPECT_FALSE(contains(sim6->summary, "vacuum")) << sim6->summary;
+}
+
 }  // namespace
 }  // namespace sixdof

@@ -22,6 +22,13 @@ pkg_check_modules(ERFA REQUIRED IMPORTED_TARGET erfa)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
+# libFuzzer targets in tests/fuzz (clang only): every library is built with
+# coverage, ASan and UBSan (scripts/sanitize.sh, scripts/fuzz.sh, docs/reliability.md).
+option(SIXDOF_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)
+if(SIXDOF_FUZZ)
+  include(tests/fuzz/instrument.cmake)
+endif()
+
 # Where the NESC data lives when neither --data nor $SIXDOF_DATA is given:
 # ../shared/nesc next to the checkout.
 set(SIXDOF_DEFAULT_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/nesc" CACHE PATH "Default NESC data directory")
@@ -45,4 +52,7 @@ add_subdirectory(bench)
 if(SIXDOF_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(SIXDOF_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -151,8 +151,10 @@ BatchReport run_batch(const sweeps::VariantSpec& spec, const reference::Catalog&
       if (first == variants.end()) continue;
       Finished f = run_one(spec, *first, catalog, data_dir);
       const Scenario& s = catalog.find(id);
+      // A case whose models cannot even be loaded records no signals: its
+      // variants are stored with their status and message only, and the
+      // other cases of the batch still run.
       CaseLayout layout{id, f.result.history.names, f.result.history.units, {}};
-      if (layout.signals.empty()) throw StoreError(id + ": the first variant recorded no signals: " + f.result.status);
       const long n = std::lround(s.duration_s / s.record_interval_s);
       for (long k = 0; k <= n; ++k) layout.time_s.push_back(static_cast<double>(k) * s.record_interval_s);
       layouts.push_back(std::move(layout));

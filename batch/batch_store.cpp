@@ -101,6 +101,20 @@ std::string read_string_attribute(const Api& api, hid_t obj, const std::string& 
   return v;
 }
 
+// Opens a store for reading and checks that it is one in this format: a
+// store of another format (an older sixdof, another tool) is refused by name
+// rather than read by guesswork.
+Id open_store(const Api& api, const std::filesystem::path& file, unsigned flags) {
+  Id fid(api.id(H5Fopen(file.c_str(), flags, H5P_DEFAULT), "opening the store (not an HDF5 file, or damaged)"),
+         H5Fclose);
+  if (H5Aexists(fid.get(), "format") <= 0)
+    api.fail("no 'format' attribute: not a sixdof batch store, or one from a version before " + std::string(kFormat));
+  const std::string format = read_string_attribute(api, fid.get(), "format");
+  if (format != kFormat)
+    api.fail("store format '" + format + "', this sixdof reads '" + kFormat + "' (re-run the batch with this version)");
+  return fid;
+}
+
 // A contiguous dataset allocated (and filled) at creation: later writes of
 // raw data never touch the file's metadata.
 Id create_preallocated(const Api& api, hid_t parent, const std::string& name, hid_t type,
@@ -149,6 +163,8 @@ void write_element(const Api& api, hid_t dset, hid_t mem_type, std::size_t index
 std::vector<std::string> read_strings(const Api& api, hid_t parent, const std::string& name) {
   Id d = api.open_dataset(parent, name);
   Id type(api.id(H5Dget_type(d.get()), "type"), H5Tclose);
+  if (H5Tget_class(type.get()) != H5T_STRING || H5Tis_variable_str(type.get()) > 0)
+    api.fail("dataset " + name + " is not of fixed-length strings");
   const std::size_t n = H5Tget_size(type.get());
   Id space(api.id(H5Dget_space(d.get()), "space"), H5Sclose);
   const hssize_t count = H5Sget_simple_extent_npoints(space.get());
@@ -165,6 +181,11 @@ std::vector<std::string> read_strings(const Api& api, hid_t parent, const std::s
 template <class T>
 std::vector<T> read_numbers(const Api& api, hid_t parent, const std::string& name, hid_t mem_type) {
   Id d = api.open_dataset(parent, name);
+  {
+    Id type(api.id(H5Dget_type(d.get()), "type"), H5Tclose);
+    const H5T_class_t c = H5Tget_class(type.get());
+    if (c != H5T_INTEGER && c != H5T_FLOAT) api.fail("dataset " + name + " is not numeric");
+  }
   Id space(api.id(H5Dget_space(d.get()), "space"), H5Sclose);
   const hssize_t count = H5Sget_simple_extent_npoints(space.get());
   std::vector<T> out(static_cast<std::size_t>(count));
@@ -295,12 +316,30 @@ struct BatchStore::Impl {
       signals_of_block.push_back(std::move(names));
       blocks.push_back(std::move(b));
     }
+    if (rows.size() != cases.size()) api.fail("results/variants: 'row' and 'case' differ in length");
+    const auto statuses = read_numbers<std::int32_t>(api, variants.get(), "status", H5T_NATIVE_INT32);
+    if (statuses.size() != cases.size()) api.fail("results/variants: 'status' and 'case' differ in length");
     for (std::size_t i = 0; i < cases.size(); ++i) {
       const auto it = block_of_case.find(cases[i]);
       if (it == block_of_case.end()) api.fail("variant " + std::to_string(i) + " names case " + cases[i] + " without data");
       block_of_variant.push_back(it->second);
       row_of_variant.push_back(static_cast<std::size_t>(rows[i]));
     }
+    // Every signal dataset is [rows of its case x times]; every row in range.
+    std::vector<hsize_t> rows_of_block(blocks.size(), 0);
+    for (std::size_t b = 0; b < blocks.size(); ++b)
+      for (std::size_t k = 0; k < blocks[b].signals.size(); ++k) {
+        Id space(api.id(H5Dget_space(blocks[b].signals[k].get()), "space"), H5Sclose);
+        hsize_t dims[2] = {0, 0};
+        if (H5Sget_simple_extent_ndims(space.get()) != 2) api.fail("signal " + signals_of_block[b][k] + " of case " + case_of_block[b] + " is not 2-D");
+        H5Sget_simple_extent_dims(space.get(), dims, nullptr);
+        if (dims[1] != blocks[b].times || (k > 0 && dims[0] != rows_of_block[b]))
+          api.fail("signal " + signals_of_block[b][k] + " of case " + case_of_block[b] + " has the wrong shape");
+        rows_of_block[b] = dims[0];
+      }
+    for (std::size_t i = 0; i < cases.size(); ++i)
+      if (rows[i] < 0 || static_cast<hsize_t>(rows[i]) >= rows_of_block[block_of_variant[i]])
+        api.fail("variant " + std::to_string(i) + ": row " + std::to_string(rows[i]) + " outside its case's data");
   }
 };
 
@@ -410,7 +449,7 @@ BatchStore BatchStore::create(const std::filesystem::path& file, const StoreHead
 
 bool BatchStore::is_complete(const std::filesystem::path& file) {
   const Api api(file.string());
-  Id fid(api.id(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), "opening the store"), H5Fclose);
+  Id fid = open_store(api, file, H5F_ACC_RDONLY);
   return read_string_attribute(api, fid.get(), "complete") == "yes";
 }
 
@@ -418,9 +457,7 @@ BatchStore BatchStore::open_for_resume(const std::filesystem::path& file, const 
   auto impl = std::make_unique<Impl>();
   impl->file = file;
   impl->api = Api(file.string());
-  impl->fid = Id(impl->api.id(H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), "opening the store to resume"),
-                 H5Fclose);
-  if (read_string_attribute(impl->api, impl->fid.get(), "format") != kFormat) impl->api.fail("not a sixdof batch store");
+  impl->fid = open_store(impl->api, file, H5F_ACC_RDWR);
   if (read_string_attribute(impl->api, impl->fid.get(), "complete") == "yes")
     impl->api.fail("the store is already complete; nothing to resume");
   if (read_string_attribute(impl->api, impl->fid.get(), "spec_toml") != spec_toml)
@@ -432,7 +469,10 @@ BatchStore BatchStore::open_for_resume(const std::filesystem::path& file, const 
 std::vector<VariantStatus> BatchStore::statuses() const {
   const auto raw = read_numbers<std::int32_t>(impl_->api, impl_->status_ds.get(), ".", H5T_NATIVE_INT32);
   std::vector<VariantStatus> out;
-  for (std::int32_t s : raw) out.push_back(static_cast<VariantStatus>(s));
+  for (std::int32_t s : raw) {
+    if (s < 0 || s > 2) impl_->api.fail("variant status " + std::to_string(s) + " (expected 0, 1 or 2)");
+    out.push_back(static_cast<VariantStatus>(s));
+  }
   return out;
 }
 
@@ -463,6 +503,7 @@ void BatchStore::flush() { impl_->api.ok(H5Fflush(impl_->fid.get(), H5F_SCOPE_GL
 
 void BatchStore::write_status(std::size_t variant, VariantStatus status, const std::string& message) {
   const Api& api = impl_->api;
+  if (variant >= impl_->block_of_variant.size()) api.fail("variant index out of range");
   const auto s = static_cast<std::int32_t>(status);
   write_element(api, impl_->status_ds.get(), H5T_NATIVE_INT32, variant, &s, "status");
   std::vector<char> buf(kMessageLen, '\0');
@@ -504,14 +545,14 @@ void BatchStore::finalize(const std::vector<std::pair<std::string, std::string>>
 
 std::vector<std::string> read_dispersion_parameters(const std::filesystem::path& file) {
   const Api api(file.string());
-  Id fid(api.id(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), "opening the store"), H5Fclose);
+  Id fid = open_store(api, file, H5F_ACC_RDONLY);
   Id g = api.open_group(fid.get(), "results/variants/dispersed");
   return link_names(api, g.get());
 }
 
 std::vector<StoredVariant> read_variants(const std::filesystem::path& file) {
   const Api api(file.string());
-  Id fid(api.id(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), "opening the store"), H5Fclose);
+  Id fid = open_store(api, file, H5F_ACC_RDONLY);
   Id vg = api.open_group(fid.get(), "results/variants");
   const auto cases = read_strings(api, vg.get(), "case");
   const auto integ = read_strings(api, vg.get(), "integrator");
@@ -527,7 +568,15 @@ std::vector<StoredVariant> read_variants(const std::filesystem::path& file) {
   std::vector<std::vector<double>> deltas;
   for (const std::string& p : link_names(api, dg.get()))
     deltas.push_back(read_numbers<double>(api, dg.get(), p, H5T_NATIVE_DOUBLE));
-  std::vector<StoredVariant> out(cases.size());
+  const std::size_t n = cases.size();
+  bool same = integ.size() == n && atm.size() == n && grav.size() == n && cons.size() == n && msg.size() == n &&
+              step.size() == n && lag.size() == n && sample.size() == n && status.size() == n;
+  for (const auto& d : deltas) same = same && d.size() == n;
+  if (!same) api.fail("results/variants: the per-variant datasets differ in length");
+  for (std::size_t i = 0; i < n; ++i)
+    if (status[i] < 0 || status[i] > 2)
+      api.fail("variant " + std::to_string(i) + ": status " + std::to_string(status[i]) + " (expected 0, 1 or 2)");
+  std::vector<StoredVariant> out(n);
   for (std::size_t i = 0; i < out.size(); ++i) {
     VariantRow& r = out[i].row;
     r = {cases[i], integ[i], step[i], atm[i], grav[i], cons[i], lag[i], sample[i], {}};
@@ -540,14 +589,14 @@ std::vector<StoredVariant> read_variants(const std::filesystem::path& file) {
 
 std::vector<std::string> read_case_ids(const std::filesystem::path& file) {
   const Api api(file.string());
-  Id fid(api.id(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), "opening the store"), H5Fclose);
+  Id fid = open_store(api, file, H5F_ACC_RDONLY);
   Id g = api.open_group(fid.get(), "results/cases");
   return link_names(api, g.get());
 }
 
 CaseData read_case_data(const std::filesystem::path& file, const std::string& case_id) {
   const Api api(file.string());
-  Id fid(api.id(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), "opening the store"), H5Fclose);
+  Id fid = open_store(api, file, H5F_ACC_RDONLY);
   if (H5Lexists(fid.get(), ("results/cases/" + case_id).c_str(), H5P_DEFAULT) <= 0)
     api.fail("no case " + case_id + " in the store");
   Id cg = api.open_group(fid.get(), "results/cases/" + case_id);
@@ -555,12 +604,26 @@ CaseData read_case_data(const std::filesystem::path& file, const std::string& ca
   d.layout.case_id = case_id;
   d.layout.time_s = read_numbers<double>(api, cg.get(), "time", H5T_NATIVE_DOUBLE);
   d.variant_of_row = read_numbers<std::int64_t>(api, cg.get(), "variant", H5T_NATIVE_INT64);
+  {
+    // Callers index the variant list with these: each must name a variant.
+    Id vg = api.open_group(fid.get(), "results/variants");
+    Id st = api.open_dataset(vg.get(), "status");
+    Id space(api.id(H5Dget_space(st.get()), "space"), H5Sclose);
+    const hssize_t variants = H5Sget_simple_extent_npoints(space.get());
+    for (std::int64_t v : d.variant_of_row)
+      if (v < 0 || v >= variants)
+        api.fail("case " + case_id + ": row names variant " + std::to_string(v) + ", the store has " +
+                 std::to_string(variants));
+  }
   Id sg = api.open_group(cg.get(), "signals");
+  const std::size_t expected = d.variant_of_row.size() * d.layout.time_s.size();
   for (const std::string& s : link_names(api, sg.get())) {
     d.layout.signals.push_back(s);
     Id ds = api.open_dataset(sg.get(), s);
     d.layout.units.push_back(read_string_attribute(api, ds.get(), "units"));
     d.values.push_back(read_numbers<double>(api, sg.get(), s, H5T_NATIVE_DOUBLE));
+    if (d.values.back().size() != expected)
+      api.fail("case " + case_id + ": signal " + s + " does not hold one record per row and time");
   }
   return d;
 }
@@ -573,6 +636,9 @@ TimeHistory read_variant_history(const std::filesystem::path& file, std::size_t 
   const CaseData d = read_case_data(file, vs[variant].row.case_id);
   std::size_t row = 0;
   while (row < d.variant_of_row.size() && d.variant_of_row[row] != static_cast<std::int64_t>(variant)) ++row;
+  if (row == d.variant_of_row.size())
+    throw StoreError(file.string() + ": variant " + std::to_string(variant) + " has no row in case " +
+                     vs[variant].row.case_id);
   TimeHistory h;
   h.names = d.layout.signals;
   h.units = d.layout.units;

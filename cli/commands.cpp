@@ -102,9 +102,15 @@ void write_summary(const fs::path& file, const std::vector<reference::CaseCompar
     std::ofstream o(tmp);
     reference::write_summary_csv(o, cmp);
     o.flush();
-    if (!o) throw std::runtime_error(file.string() + ": cannot write summary");
+    if (!o) {
+      std::error_code ec;
+      fs::remove(tmp, ec);
+      throw std::runtime_error(file.string() + ": cannot write summary (disk full or unwritable directory?)");
+    }
   }
-  fs::rename(tmp, file);
+  std::error_code ec;
+  fs::rename(tmp, file, ec);
+  if (ec) throw std::runtime_error(file.string() + ": cannot rename the summary into place: " + ec.message());
 }
 
 int run_and_report(const CommonOptions& opt, const std::vector<const Scenario*>& scenarios,
@@ -117,29 +123,56 @@ int run_and_report(const CommonOptions& opt, const std::vector<const Scenario*>&
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   int failed = 0;
+  // Bad input met after the runs (an unreadable reference file, an output
+  // that cannot be written): reported per case, the other cases still
+  // written and compared, exit 2 at the end.
+  int input_errors = 0;
+  auto report_error = [&](const std::exception& e) {
+    ++input_errors;
+    std::cerr << "sixdof: error: " << e.what() << "\n";
+  };
   std::vector<reference::CaseComparison> cmp;
   for (const batch::CaseRun& run : runs) {
     if (!run.result.ok) {
       ++failed;
       std::cerr << "sixdof: case " << run.scenario->id << " failed: " << run.result.status << "\n";
     }
-    if (out) write_outputs(run, *out, data_dir);
+    if (out) {
+      try {
+        write_outputs(run, *out, data_dir);
+      } catch (const std::exception& e) {
+        report_error(e);
+      }
+    }
     if (!opt.quiet)
       std::cout << run.scenario->id << ": " << run.result.status << " (" << run.result.history.rows() << " records"
                 << (out ? ", " + (*out / (run.scenario->id + ".csv")).string() : std::string()) << ")\n";
-    if (compare) cmp.push_back(reference::compare_case(run.scenario->id, run.result.history, load_sims(data_dir, *run.scenario)));
+    if (compare) {
+      try {
+        cmp.push_back(reference::compare_case(run.scenario->id, run.result.history, load_sims(data_dir, *run.scenario)));
+      } catch (const std::exception& e) {
+        report_error(e);
+      }
+    }
   }
   if (!opt.quiet)
     std::cout << runs.size() << " case(s), " << sweeps::describe(settings) << ", " << std::fixed << std::setprecision(2)
               << wall_s << " s wall\n";
-  if (!compare) return failed ? 1 : 0;
+  if (!compare) return input_errors ? 2 : failed ? 1 : 0;
 
   reference::print_comparison_table(std::cout, cmp);
-  if (out) write_summary(*out / "summary.csv", cmp);
+  if (out) {
+    try {
+      write_summary(*out / "summary.csv", cmp);
+    } catch (const std::exception& e) {
+      report_error(e);
+    }
+  }
   const Tally t = tally(cmp);
   std::cout << "signals inside the family: " << t.inside << ", outside: " << t.outside
             << ", without a family (single SIM or not recorded): " << t.no_family
             << "; cases without reference data: " << t.no_reference << "\n";
+  if (input_errors) return 2;
   if (failed) return 1;
   return require_inside && t.outside > 0 ? 3 : 0;
 }
@@ -251,13 +284,19 @@ int cmd_compare(const CommonOptions& opt, std::vector<std::string> ids, bool all
   // Compare someone else's NESC-format results: DIR/<case-id>.csv.
   const fs::path data_dir = reference::resolve_data_dir(opt.data_dir, SIXDOF_DEFAULT_DATA_DIR);
   std::vector<reference::CaseComparison> cmp;
+  int input_errors = 0;  // a malformed results file: reported, the others still compared, exit 2
   for (const Scenario* s : scenarios) {
     const fs::path file = fs::path(*results_dir) / (s->id + ".csv");
     if (!fs::exists(file)) {
       std::cerr << "sixdof: " << file.string() << ": no results file for case " << s->id << ", skipped\n";
       continue;
     }
-    cmp.push_back(reference::compare_case(s->id, reference::read_nesc_csv(file), load_sims(data_dir, *s)));
+    try {
+      cmp.push_back(reference::compare_case(s->id, reference::read_nesc_csv(file), load_sims(data_dir, *s)));
+    } catch (const std::exception& e) {
+      ++input_errors;
+      std::cerr << "sixdof: error: " << e.what() << "\n";
+    }
   }
   reference::print_comparison_table(std::cout, cmp);
   if (out_dir) {
@@ -266,7 +305,7 @@ int cmd_compare(const CommonOptions& opt, std::vector<std::string> ids, bool all
   }
   const Tally t = tally(cmp);
   std::cout << "signals inside the family: " << t.inside << ", outside: " << t.outside << "\n";
-  return 0;
+  return input_errors ? 2 : 0;
 }
 
 }  // namespace sixdof::cli

@@ -3,6 +3,7 @@
 // Kept out of catalog.hpp so that toml++ stays inside reference/*.cpp.
 #pragma once
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <initializer_list>
 #include <sstream>
@@ -44,7 +45,12 @@ class ScenarioReader {
   double number(const toml::table& t, const char* key, const std::string& path) const {
     const toml::node* n = t.get(key);
     if (!n) fail(&t, "missing key '" + path + "' (a number)");
-    if (n->is_floating_point()) return n->as_floating_point()->get();
+    if (n->is_floating_point()) {
+      // TOML allows nan and inf; no quantity of a scenario or spec is either.
+      const double v = n->as_floating_point()->get();
+      if (!std::isfinite(v)) fail(n, "'" + path + "' must be a finite number");
+      return v;
+    }
     if (n->is_integer()) return static_cast<double>(n->as_integer()->get());
     fail(n, "'" + path + "' must be a number");
   }
@@ -64,9 +70,9 @@ class ScenarioReader {
     Vector3 v;
     for (std::size_t i = 0; i < 3; ++i) {
       const toml::node& e = *a->get(i);
-      if (e.is_floating_point()) v[static_cast<int>(i)] = e.as_floating_point()->get();
+      if (e.is_floating_point() && std::isfinite(e.as_floating_point()->get())) v[static_cast<int>(i)] = e.as_floating_point()->get();
       else if (e.is_integer()) v[static_cast<int>(i)] = static_cast<double>(e.as_integer()->get());
-      else fail(&e, "'" + path + "' element " + std::to_string(i) + " must be a number");
+      else fail(&e, "'" + path + "' element " + std::to_string(i) + " must be a finite number");
     }
     return v;
   }

@@ -4,6 +4,7 @@ set -euo pipefail
 pkgs=(build-essential cmake pkg-config libeigen3-dev libtbb-dev libhdf5-dev libcli11-dev
       libpugixml-dev libtomlplusplus-dev libgtest-dev)
 pkgs+=(liberfa-dev)  # ERFA: time scales, IAU-76/80 Earth orientation, Sun/Moon ephemeris (orbital cases)
+pkgs+=(clang libclang-rt-14-dev)  # scripts/sanitize.sh and scripts/fuzz.sh: ASan + UBSan builds, libFuzzer
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

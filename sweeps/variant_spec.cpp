@@ -40,9 +40,9 @@ std::vector<double> number_list(const ScenarioReader& r, const toml::table& t, c
   if (!a || a->empty()) r.fail(n, "'" + path + "' must be a non-empty array of numbers");
   std::vector<double> out;
   for (const toml::node& e : *a) {
-    if (e.is_floating_point()) out.push_back(e.as_floating_point()->get());
+    if (e.is_floating_point() && std::isfinite(e.as_floating_point()->get())) out.push_back(e.as_floating_point()->get());
     else if (e.is_integer()) out.push_back(static_cast<double>(e.as_integer()->get()));
-    else r.fail(&e, "'" + path + "' must contain numbers");
+    else r.fail(&e, "'" + path + "' must contain finite numbers");
   }
   return out;
 }
@@ -139,7 +139,11 @@ void validate(const VariantSpec& spec, const reference::Catalog& catalog) {
   }
   for (const std::string& i : spec.integrators) integrator_from_name(i);
   for (double h : spec.steps_s)
-    if (!(h >= 0.0)) throw SpecError("step sizes must be positive (or 0 for the case's own step)");
+    if (!(h >= 0.0 && std::isfinite(h))) throw SpecError("step sizes must be positive (or 0 for the case's own step)");
+  const ErrorControl& ec = spec.error_control;
+  for (double v : {ec.rtol, ec.atol, ec.min_step_s, ec.max_step_s})
+    if (!(v > 0.0 && std::isfinite(v))) throw SpecError("error_control values must be positive and finite");
+  if (!(ec.max_step_s > ec.min_step_s)) throw SpecError("error_control.max_step_s must exceed min_step_s");
   for (const std::string& a : spec.atmospheres) parse_atmosphere_form(a);
   for (const std::string& g : spec.gravity_directions) parse_gravity_direction(g);
   for (const std::string& c : spec.constants) parse_constants_set(c);
@@ -149,6 +153,8 @@ void validate(const VariantSpec& spec, const reference::Catalog& catalog) {
   if (spec.samples > 0 && spec.dispersions.empty()) throw SpecError("monte_carlo.samples > 0 but no dispersion");
   for (const Dispersion& d : spec.dispersions) {
     check_parameter(d.parameter);
+    for (double v : {d.sigma, d.low, d.high, d.limit_sigma})
+      if (!std::isfinite(v)) throw SpecError("dispersion of " + d.parameter + ": values must be finite");
     if (d.kind != Dispersion::Kind::Uniform && !(d.sigma > 0.0))
       throw SpecError("dispersion of " + d.parameter + ": sigma must be positive");
     if (d.kind == Dispersion::Kind::Uniform && !(d.high > d.low))
@@ -195,11 +201,15 @@ VariantSpec read_variant_spec(const std::filesystem::path& file, const reference
       spec.gravity_directions = string_list(r, grid, "gravity_direction", "grid.gravity_direction", spec.gravity_directions);
       spec.constants = string_list(r, grid, "constants", "grid.constants", spec.constants);
       spec.recording_lag_frames.clear();
-      for (double v : number_list(r, grid, "recording_lag_frames", "grid.recording_lag_frames", {0.0}))
+      for (double v : number_list(r, grid, "recording_lag_frames", "grid.recording_lag_frames", {0.0})) {
+        // Checked before the conversion: a double outside int's range does not convert.
+        if (!(v >= 0.0 && v <= 1e6 && v == std::floor(v)))
+          r.fail(grid.get("recording_lag_frames"), "grid.recording_lag_frames must hold whole numbers in 0..1000000");
         spec.recording_lag_frames.push_back(static_cast<int>(v));
+      }
     }
-    if (const toml::node* e = root.get("error_control")) {
-      const toml::table& ec = *e->as_table();
+    if (root.get("error_control")) {
+      const toml::table& ec = r.table(root, "error_control", "error_control");
       r.only_keys(ec, {"rtol", "atol", "min_step_s", "max_step_s"}, "error_control");
       if (ec.get("rtol")) spec.error_control.rtol = r.number(ec, "rtol", "error_control.rtol");
       if (ec.get("atol")) spec.error_control.atol = r.number(ec, "atol", "error_control.atol");
@@ -207,10 +217,20 @@ VariantSpec read_variant_spec(const std::filesystem::path& file, const reference
       if (ec.get("max_step_s")) spec.error_control.max_step_s = r.number(ec, "max_step_s", "error_control.max_step_s");
     }
     if (const toml::node* m = root.get("monte_carlo")) {
-      const toml::table& mc = *m->as_table();
+      const toml::table& mc = r.table(root, "monte_carlo", "monte_carlo");
       r.only_keys(mc, {"samples", "seed", "dispersion"}, "monte_carlo");
-      spec.samples = static_cast<long>(r.number(mc, "samples", "monte_carlo.samples"));
-      spec.seed = static_cast<std::uint64_t>(r.number(mc, "seed", "monte_carlo.seed"));
+      // Whole numbers, range-checked before the conversion (a double out of
+      // the target's range does not convert). 1e9 samples is beyond any
+      // store that fits a disk; the seed is a 64-bit counter key, 2^53 keeps
+      // it exact in a TOML float too.
+      const double samples = r.number(mc, "samples", "monte_carlo.samples");
+      if (!(samples >= 0.0 && samples <= 1e9 && samples == std::floor(samples)))
+        r.fail(mc.get("samples"), "monte_carlo.samples must be a whole number in 0..1000000000");
+      spec.samples = static_cast<long>(samples);
+      const double seed = r.number(mc, "seed", "monte_carlo.seed");
+      if (!(seed >= 0.0 && seed <= 9007199254740992.0 && seed == std::floor(seed)))
+        r.fail(mc.get("seed"), "monte_carlo.seed must be a whole number in 0..2^53");
+      spec.seed = static_cast<std::uint64_t>(seed);
       const toml::node* dn = mc.get("dispersion");
       if (!dn || !dn->is_array_of_tables()) r.fail(m, "[[monte_carlo.dispersion]] entries are required");
       for (const toml::node& dnode : *dn->as_array()) {

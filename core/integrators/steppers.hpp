@@ -283,7 +283,9 @@ void advance_adaptive(Stepper& st, F& f, P& project, double& t, X& x, double t_e
       if (!last || h_next < h) h = h_next;
     } else {
       h = h_next;
-      if (h < ec.min_step_s)
+      // Written so that a NaN proposal (a non-finite error estimate) fails
+      // too; h < min would be false for it and the loop would never end.
+      if (!(h >= ec.min_step_s))
         throw StepRejectedBelowMinimum("adaptive step " + std::to_string(h) + " s fell below the minimum " +
                                        std::to_string(ec.min_step_s) + " s");
     }

@@ -12,7 +12,8 @@
 namespace sixdof {
 
 AircraftModel load_aircraft_model(const AircraftDefinition& def, const std::filesystem::path& data_dir,
-                                  const std::vector<std::pair<std::string, double>>& control_law_overrides) {
+                                  const std::vector<std::pair<std::string, double>>& control_law_overrides,
+                                  bool stop_outside_tables) {
   const std::filesystem::path models = data_dir / "models";
   AircraftModelFiles f;
   f.aero = models / def.aero_model;
@@ -21,6 +22,7 @@ AircraftModel load_aircraft_model(const AircraftDefinition& def, const std::file
   f.control_law = models / (def.control_law == ControlLaw::Control ? def.control_model : def.gnc_model);
   f.cg_percent_mac = def.cg_percent_mac;
   f.control_law_overrides = control_law_overrides;
+  f.stop_outside_tables = stop_outside_tables;
   return AircraftModel::load(f);
 }
 
@@ -242,7 +244,7 @@ void AircraftFlight::apply_event(double t, State13& x) {
 RunResult simulate_aircraft(const Scenario& scenario, const RunSettings& settings, const std::filesystem::path& data_dir) {
   if (!scenario.aircraft) throw std::invalid_argument(scenario.id + ": not an aircraft case");
   const AircraftDefinition& def = *scenario.aircraft;
-  AircraftModel model = load_aircraft_model(def, data_dir);
+  AircraftModel model = load_aircraft_model(def, data_dir, {}, settings.stop_outside_tables);
   RunResult failed;
   failed.ok = false;
   try {
@@ -257,7 +259,8 @@ RunResult simulate_aircraft(const Scenario& scenario, const RunSettings& setting
       model = load_aircraft_model(def, data_dir,
                                   {{"designAngleOfAttack", tr.alpha_rad * kRadToDeg},
                                    {"designEulerAngle_Pitch", tr.pitch_rad * kRadToDeg},
-                                   {"designEquivalentAirspeed", tr.eas_m_s / kKnotToMPerS}});
+                                   {"designEquivalentAirspeed", tr.eas_m_s / kKnotToMPerS}},
+                                  settings.stop_outside_tables);
     }
     AircraftFlight flight(scenario, model, settings);
     return run_flight(flight, scenario.duration_s, scenario.record_interval_s, settings,

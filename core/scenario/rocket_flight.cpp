@@ -142,7 +142,8 @@ RunResult simulate_rocket(const Scenario& scenario, const RunSettings& settings,
   if (!scenario.rocket) throw std::invalid_argument(scenario.id + ": not a rocket scenario");
   const std::filesystem::path models = data_dir / "models";
   const TwoStageRocket rocket = TwoStageRocket::load(models / scenario.aero_model, models / scenario.inertia_model,
-                                                     models / scenario.rocket->propulsion_model);
+                                                     models / scenario.rocket->propulsion_model,
+                                                     settings.stop_outside_tables);
   RocketFlight flight(scenario, rocket, settings, options);
   return run_flight(flight, scenario.duration_s, scenario.record_interval_s, settings,
                     make_nesc_atmospheric_history());

@@ -13,7 +13,7 @@ RunResult run_scenario(const Scenario& scenario, const RunSettings& requested, c
   if (scenario.aircraft) return simulate_aircraft(scenario, settings, data_dir);
   if (scenario.orbital) return simulate_orbital(scenario, settings, data_dir);
   if (scenario.rocket) return simulate_rocket(scenario, settings, data_dir);
-  const Vehicle vehicle = load_vehicle(scenario, data_dir);
+  const Vehicle vehicle = load_vehicle(scenario, data_dir, settings.stop_outside_tables);
   return simulate(scenario, vehicle, settings);
 }
 

@@ -18,6 +18,7 @@
 #include <vector>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 
 #include "core/integrators/steppers.hpp"
 #include "core/recording/time_history.hpp"
@@ -41,7 +42,38 @@ struct LoopSettings {
   int recording_lag_steps = 0;
 };
 
+// A failure inside the run at a known time (the step that produced it).
+struct RunFailure : std::runtime_error {
+  double t_s;
+  RunFailure(double t, const std::string& what) : std::runtime_error(what), t_s(t) {}
+};
+
 namespace detail {
+
+// Name of state component i: the rigid-body layout (eom/rigid_body.hpp) that
+// every flight's state begins with, then the flight's own model states.
+inline std::string state_component_name(int i) {
+  static const char* kNames[13] = {"r_EB_I.x", "r_EB_I.y", "r_EB_I.z", "v_EB_I.x", "v_EB_I.y",
+                                   "v_EB_I.z", "q_IB.w",   "q_IB.x",   "q_IB.y",   "q_IB.z",
+                                   "w_IB_B.x", "w_IB_B.y", "w_IB_B.z"};
+  return i < 13 ? kNames[i] : "model state " + std::to_string(i);
+}
+
+// "state component v_EB_I.z became NaN" for the first non-finite component of
+// x, or "" when x is finite.
+template <class X>
+std::string non_finite_component(const X& x, const char* what, const char* verb) {
+  for (int i = 0; i < x.size(); ++i)
+    if (!std::isfinite(x(i)))
+      return std::string(what) + " " + state_component_name(i) + " " + verb + " " +
+             (std::isnan(x(i)) ? "NaN" : x(i) > 0 ? "+Inf" : "-Inf");
+  return {};
+}
+
+template <class X>
+void require_finite(const X& x, double t) {
+  if (!x.allFinite()) throw RunFailure(t, non_finite_component(x, "state component", "became"));
+}
 
 template <class Flight, class Stepper, class OnStep>
 void fixed_advance(Stepper& st, Flight& f, double& t, typename Flight::State& x, double t_end, double h,
@@ -116,7 +148,9 @@ RunResult run_flight(Flight& flight, double duration_s, double record_interval_s
   double h_adaptive = settings.step_s;
   auto project = [&flight](State& s) { flight.project(s); };
   detail::LagBuffer<State> lag(settings.recording_lag_steps);
+  // Every fixed step is checked, so a failure is named at the step that made it.
   auto on_step = [&lag, &settings](double ts, const State& xs) {
+    detail::require_finite(xs, ts);
     if (settings.recording_lag_steps > 0) lag.push(ts, xs);
   };
   auto record = [&](double t_rec, const State& x_now) {
@@ -166,12 +200,32 @@ RunResult run_flight(Flight& flight, double duration_s, double record_interval_s
           flight.apply_event(t, x);
           abm4.reset();  // a discontinuity invalidates the multistep history
         }
-        if (!x.allFinite()) throw std::runtime_error("state became non-finite");
+        detail::require_finite(x, t);
       }
       t = t_rec;
       record(t_rec, x);
     }
     result.status = "ok";
+  } catch (const RunFailure& e) {
+    result.ok = false;
+    std::ostringstream m;
+    m << "failed at t = " << e.t_s << " s: " << e.what();
+    result.status = m.str();
+  } catch (const StepRejectedBelowMinimum& e) {
+    // The step controller gave up at t: say whether the derivative there is
+    // non-finite (a model fault) rather than merely stiff.
+    result.ok = false;
+    std::ostringstream m;
+    m << "failed at t = " << t << " s: step controller failed: " << e.what();
+    try {
+      State dxdt;
+      flight(t, x, dxdt);
+      const std::string bad = detail::non_finite_component(dxdt, "the derivative of", "is");
+      if (!bad.empty()) m << " (" << bad << " there)";
+    } catch (const std::exception& inner) {
+      m << " (the derivative there fails: " << inner.what() << ")";
+    }
+    result.status = m.str();
   } catch (const std::exception& e) {
     result.ok = false;
     std::ostringstream m;

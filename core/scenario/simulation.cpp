@@ -6,10 +6,10 @@
 
 namespace sixdof {
 
-Vehicle load_vehicle(const Scenario& s, const std::filesystem::path& data_dir) {
+Vehicle load_vehicle(const Scenario& s, const std::filesystem::path& data_dir, bool stop_outside_tables) {
   const std::filesystem::path models = data_dir / "models";
   return Vehicle{load_mass_properties(models / s.inertia_model, s.inertia_overrides),
-                 CoefficientAero::load(models / s.aero_model, s.aero_overrides)};
+                 CoefficientAero::load(models / s.aero_model, s.aero_overrides, stop_outside_tables)};
 }
 
 AtmosphericFlight::AtmosphericFlight(const Scenario& scenario, const Vehicle& vehicle, const RunSettings& settings)

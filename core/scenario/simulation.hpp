@@ -30,6 +30,10 @@ struct RunSettings : LoopSettings {
   GravityDirection gravity_direction = GravityDirection::FullVector;
   // How an aircraft case's trim defines "straight and level" (core/trim/).
   TrimDefinition trim_definition = TrimDefinition::HoldLocalLevel;
+  // A DAVE-ML table input outside its breakpoints where the table does not
+  // extrapolate stops the run (daveml::LoadOptions::stop_outside_tables)
+  // instead of holding the end value: the model's data no longer covers it.
+  bool stop_outside_tables = true;
 };
 
 struct Vehicle {
@@ -38,7 +42,7 @@ struct Vehicle {
 };
 
 // Reads the scenario's DAVE-ML models from <data>/models/.
-Vehicle load_vehicle(const Scenario& scenario, const std::filesystem::path& data_dir);
+Vehicle load_vehicle(const Scenario& scenario, const std::filesystem::path& data_dir, bool stop_outside_tables = false);
 
 // Everything derived from the state at one instant (SI).
 struct Observation {

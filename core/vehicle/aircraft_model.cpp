@@ -29,8 +29,10 @@ inline double get(std::span<const double> ws, const Port& p) { return p.read_si(
 
 AircraftModel AircraftModel::load(const AircraftModelFiles& f) {
   AircraftModel a;
-  a.aero_ = daveml::Model::load(f.aero);
-  a.prop_ = daveml::Model::load(f.propulsion);
+  daveml::LoadOptions tables;
+  tables.stop_outside_tables = f.stop_outside_tables;
+  a.aero_ = daveml::Model::load(f.aero, tables);
+  a.prop_ = daveml::Model::load(f.propulsion, tables);
   daveml::LoadOptions control_options;
   control_options.overrides = f.control_law_overrides;
   a.control_ = daveml::Model::load(f.control_law, control_options);

@@ -37,6 +37,7 @@ struct AircraftModelFiles {
   // Replaced initialValues of control-law variables, by varID or name (e.g.
   // the design references designAngleOfAttack / designEulerAngle_Pitch).
   std::vector<std::pair<std::string, double>> control_law_overrides;
+  bool stop_outside_tables = false;  // aero and propulsion tables (daveml::LoadOptions)
 };
 
 // Control-law inputs that are not state feedback.

@@ -5,10 +5,12 @@
 namespace sixdof {
 
 CoefficientAero CoefficientAero::load(const std::filesystem::path& file,
-                                      const std::vector<std::pair<std::string, double>>& overrides) {
+                                      const std::vector<std::pair<std::string, double>>& overrides,
+                                      bool stop_outside_tables) {
   CoefficientAero a;
   daveml::LoadOptions opt;
   opt.overrides = overrides;
+  opt.stop_outside_tables = stop_outside_tables;
   a.model_ = daveml::Model::load(file, opt);
   a.vrw_ = daveml::bind_port(a.model_, "trueAirspeed", false);
   a.pb_ = daveml::bind_port(a.model_, "bodyAngularRate_Roll", false);

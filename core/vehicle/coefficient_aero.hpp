@@ -35,7 +35,8 @@ struct AeroLoads {
 class CoefficientAero {
  public:
   static CoefficientAero load(const std::filesystem::path& aero_dml,
-                              const std::vector<std::pair<std::string, double>>& overrides);
+                              const std::vector<std::pair<std::string, double>>& overrides,
+                              bool stop_outside_tables = false);
   std::vector<double> make_workspace() const { return model_.make_workspace(); }
   // ws: a workspace from make_workspace(), owned by the caller (one per simulation).
   AeroLoads loads(const AirData& air, std::span<double> ws) const;

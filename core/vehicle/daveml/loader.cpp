@@ -92,6 +92,9 @@ bool parse_number(std::string_view s, double& out) {
   double v = 0.0;
   const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v, std::chars_format::general);
   if (ec != std::errc{} || ptr != s.data() + s.size()) return false;
+  // from_chars also reads "nan" and "inf": no number of a model file is
+  // either (MathML spells them <notanumber/> and <infinity/>).
+  if (!std::isfinite(v)) return false;
   out = v;
   return true;
 }
@@ -1076,6 +1079,10 @@ class Loader {
     }
 
     m.init_ws.assign(static_cast<std::size_t>(temp_begin + max_temps_), 0.0);
+    if (options_.stop_outside_tables) {  // two slots after the temporaries: which table input, its value
+      m.excursion_slot = static_cast<std::int32_t>(m.init_ws.size());
+      m.init_ws.resize(m.init_ws.size() + 2, 0.0);
+    }
     m.vars.resize(vars_.size());
     for (const Var& v : vars_) {
       VarInfo& info = m.vars[static_cast<std::size_t>(v.slot)];

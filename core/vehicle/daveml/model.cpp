@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <sstream>
 
 #include "core/vehicle/daveml/program.hpp"
 
@@ -14,6 +15,7 @@ namespace sixdof::daveml {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 const std::shared_ptr<const Model::Impl>& empty_impl() {
   static const std::shared_ptr<const Model::Impl> e = std::make_shared<const Model::Impl>();
@@ -30,7 +32,7 @@ double root(double x, double n) {
 }
 
 // Multilinear lookup with per-dimension interpolation modes (DAVEML.md §2.9).
-double lookup(const Model::Impl& m, const Table& t, const double* ws) {
+double lookup(const Model::Impl& m, const Table& t, double* ws) {
   std::array<double, kMaxTableDims> weight;
   std::array<std::int32_t, kMaxTableDims> step;
   std::int32_t base = t.data_offset;
@@ -38,6 +40,14 @@ double lookup(const Model::Impl& m, const Table& t, const double* ws) {
     const TableDim& dim = m.dims[static_cast<std::size_t>(t.dim_begin + d)];
     double x = ws[dim.input_slot];
     if (std::isnan(x)) return kNaN;
+    if (m.excursion_slot >= 0 && ws[m.excursion_slot] == 0.0) {
+      // Outside the breakpoints on a held side (hold_lo/hi are -+inf where extrapolation is allowed).
+      const double* bp0 = m.breakpoints.data() + dim.bp_offset;
+      if ((x < bp0[0] && dim.hold_lo > -kInf) || (x > bp0[dim.n - 1] && dim.hold_hi < kInf)) {
+        ws[m.excursion_slot] = 1.0 + t.dim_begin + d;
+        ws[m.excursion_slot + 1] = x;
+      }
+    }
     x = std::max(x, dim.min_attr);
     x = std::min(x, dim.max_attr);
     x = std::max(x, dim.hold_lo);
@@ -83,6 +93,20 @@ double lookup(const Model::Impl& m, const Table& t, const double* ws) {
     if (w != 0.0) acc += w * data[off];  // skipping w == 0 keeps exact breakpoint values exact
   }
   return acc;
+}
+
+// Cold path of evaluate(): names the table input, its value and the range.
+[[noreturn]] void throw_table_excursion(const Model::Impl& m, std::span<const double> ws) {
+  const auto k = static_cast<std::size_t>(ws[static_cast<std::size_t>(m.excursion_slot)]) - 1;
+  const TableDim& dim = m.dims[k];
+  const VarInfo& v = m.vars[static_cast<std::size_t>(dim.input_slot)];
+  const double* bp = m.breakpoints.data() + dim.bp_offset;
+  std::ostringstream o;
+  o.precision(10);
+  o << m.file.string() << ": table input " << v.varID << " = " << ws[static_cast<std::size_t>(m.excursion_slot) + 1]
+    << " " << v.units << " is outside its breakpoints [" << bp[0] << ", " << bp[dim.n - 1]
+    << "] and the table does not extrapolate there";
+  throw TableRangeError(o.str());
 }
 
 }  // namespace
@@ -222,7 +246,13 @@ void Model::evaluate(std::span<double> ws) const {
     throw std::invalid_argument(m.file.string() + ": workspace has " + std::to_string(ws.size()) +
                                 " slots, model needs " + std::to_string(m.init_ws.size()));
   std::copy(m.init_ws.begin() + m.const_begin, m.init_ws.begin() + m.lit_end, ws.begin() + m.const_begin);
+  if (m.excursion_slot < 0) {
+    execute(m, ws.data());
+    return;
+  }
+  ws[static_cast<std::size_t>(m.excursion_slot)] = 0.0;
   execute(m, ws.data());
+  if (ws[static_cast<std::size_t>(m.excursion_slot)] != 0.0) throw_table_excursion(m, ws);
 }
 
 std::size_t Model::static_shot_count() const { return impl_->shots.size(); }

@@ -47,6 +47,17 @@ struct LoadOptions {
   // inputs (for an input it is the default value); an unknown variable or one
   // that is computed (calculation or function output) is a ModelError.
   std::vector<std::pair<std::string, double>> overrides;
+  // DAVE-ML holds a table input at its first/last breakpoint unless the file
+  // allows extrapolation (DAVEML.md §2.9). With this set, evaluate() throws
+  // TableRangeError instead when an input lies outside the breakpoints on a
+  // side without extrapolation: the table no longer describes that state
+  // (a variant leaving the model's data is stopped, not silently held).
+  bool stop_outside_tables = false;
+};
+
+// A table input outside its breakpoints (LoadOptions::stop_outside_tables).
+struct TableRangeError : ModelError {
+  explicit TableRangeError(const std::string& what) : ModelError(what) {}
 };
 
 class Model {

@@ -104,6 +104,11 @@ struct Model::Impl {
   std::vector<double> breakpoints, table_data;
 
   std::vector<StaticShot> shots;
+
+  // LoadOptions::stop_outside_tables: ws[excursion_slot] = 1 + the dims index
+  // of the first table input found outside its breakpoints on a side without
+  // extrapolation, ws[excursion_slot + 1] = that input's value; -1: not checked.
+  std::int32_t excursion_slot = -1;
 };
 
 // Runs the program on ws (ws.size() >= init_ws.size()).

@@ -10,11 +10,13 @@ double si_scale(const daveml::Model& m, int slot) { return daveml::unit_to_si(m.
 }  // namespace
 
 TwoStageRocket TwoStageRocket::load(const std::filesystem::path& aero_dml, const std::filesystem::path& inertia_dml,
-                                    const std::filesystem::path& prop_dml) {
+                                    const std::filesystem::path& prop_dml, bool stop_outside_tables) {
   TwoStageRocket r;
-  r.aero_ = daveml::Model::load(aero_dml);
-  r.inertia_ = daveml::Model::load(inertia_dml);
-  r.prop_ = daveml::Model::load(prop_dml);
+  daveml::LoadOptions tables;
+  tables.stop_outside_tables = stop_outside_tables;
+  r.aero_ = daveml::Model::load(aero_dml, tables);
+  r.inertia_ = daveml::Model::load(inertia_dml, tables);
+  r.prop_ = daveml::Model::load(prop_dml, tables);
   const daveml::Model& a = r.aero_;
   r.a_alpha_ = a.require("alpha");
   r.a_beta_ = a.require("beta");

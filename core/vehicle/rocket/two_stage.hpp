@@ -30,7 +30,7 @@ struct TwoStageWorkspace {
 class TwoStageRocket {
  public:
   static TwoStageRocket load(const std::filesystem::path& aero_dml, const std::filesystem::path& inertia_dml,
-                             const std::filesystem::path& prop_dml);
+                             const std::filesystem::path& prop_dml, bool stop_outside_tables = false);
   TwoStageWorkspace make_workspace() const;
 
   MassProperties mass_properties(bool staged, double used1_kg, double used2_kg, TwoStageWorkspace& ws) const;

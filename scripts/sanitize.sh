@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# The whole test suite under AddressSanitizer + UndefinedBehaviorSanitizer in
+# its own build directory (build-asan/), so the Release build is untouched.
+# With clang (Debian's clang 14) the same tree also holds the libFuzzer
+# targets (-DSIXDOF_FUZZ=ON), which scripts/fuzz.sh then runs: one
+# instrumented build serves both. Any report aborts the test that triggered
+# it (-fno-sanitize-recover=all, halt_on_error), so a clean run is a passing
+# ctest. Extra arguments go to ctest (e.g. -R Reliability).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/install-deps.sh
+dir=${SIXDOF_ASAN_DIR:-build-asan}
+if command -v clang++ >/dev/null && command -v clang >/dev/null; then
+  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang \
+    -DSIXDOF_FUZZ=ON
+else
+  flags="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
+  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_C_FLAGS="$flags" \
+    -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined"
+fi
+cmake --build "$dir" -j "$(nproc)"
+export ASAN_OPTIONS=${ASAN_OPTIONS:-halt_on_error=1:abort_on_error=1:detect_leaks=1:strict_string_checks=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
+ctest --test-dir "$dir" --output-on-failure -j "$(nproc)" "$@"

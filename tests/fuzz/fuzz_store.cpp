@@ -1,0 +1,213 @@
+// The batch store reader (`--resume`, `export`, the summaries). Raw HDF5
+// bytes would mostly exercise libhdf5's own parser (third-party, not ours to
+// fix), so this target is structure-aware: the input is an edit script
+// applied with the HDF5 API to a small valid store made at start-up (in
+// progress or finished), giving files that HDF5 opens but whose content is
+// damaged the ways a foreign, older or hand-edited store can be (missing or
+// resized datasets, wrong types, odd attributes, out-of-range indices,
+// truncation). Then every reader entry point runs on the result.
+#include <hdf5.h>
+
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include "batch/batch_runner.hpp"
+#include "batch/batch_store.hpp"
+#include "tests/fuzz/fuzz_support.hpp"
+
+namespace {
+using namespace sixdof;
+namespace fs = std::filesystem;
+
+const char* kSpec = "name = \"fuzz\"\ncases = [\"c1\", \"c2\"]\n";
+
+// Two cases, five variants (one dispersion), variants 0-2 written.
+std::vector<unsigned char> make_template(bool finished) {
+  const fs::path file = fuzz::scratch(finished ? "template-finished.h5" : "template-open.h5");
+  batch::StoreHeader h{"0", "fuzz", "fuzz", kSpec, 1, {"aero.CD"}};
+  std::vector<batch::VariantRow> rows;
+  for (int i = 0; i < 5; ++i)
+    rows.push_back({i < 3 ? "c1" : "c2", "rk4", 0.01, "equations", "full", "si", 0, i, {0.1 * i}});
+  std::vector<batch::CaseLayout> cases{{"c1", {"altitudeMsl_ft", "mach"}, {"ft", "nd"}, {0.0, 1.0, 2.0}},
+                                       {"c2", {"altitudeMsl_ft"}, {"ft"}, {0.0, 0.5}}};
+  {
+    batch::BatchStore s = batch::BatchStore::create(file, h, rows, cases);
+    for (std::size_t v = 0; v < 3; ++v) {
+      TimeHistory th;
+      th.names = {"altitudeMsl_ft", "mach"};
+      th.units = {"ft", "nd"};
+      th.time_s = {0.0, 1.0};
+      th.columns = {{1.0, 2.0}, {0.1, 0.2}};
+      s.write_data(v, th);
+      s.write_status(v, v == 1 ? batch::VariantStatus::Failed : batch::VariantStatus::Ok, "m");
+    }
+    s.flush();
+    if (finished) s.finalize({{"threads", "1"}});
+  }
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+// Every object path of a file (groups and datasets), visit order.
+std::vector<std::string> object_paths(hid_t fid) {
+  std::vector<std::string> paths;
+  auto cb = [](hid_t, const char* name, const H5L_info_t*, void* data) -> herr_t {
+    static_cast<std::vector<std::string>*>(data)->emplace_back(name);
+    return 0;
+  };
+  H5Lvisit(fid, H5_INDEX_NAME, H5_ITER_INC, cb, &paths);
+  return paths;
+}
+
+struct Input {
+  const std::uint8_t* p;
+  std::size_t n;
+  std::uint8_t byte() {
+    if (!n) return 0;
+    --n;
+    return *p++;
+  }
+  std::string bytes(std::size_t k) {
+    std::string s;
+    while (k-- && n) s.push_back(static_cast<char>(byte()));
+    return s;
+  }
+};
+
+void set_string_attribute(hid_t obj, const char* name, const std::string& value) {
+  H5Adelete(obj, name);
+  hid_t t = H5Tcopy(H5T_C_S1);
+  H5Tset_size(t, H5T_VARIABLE);
+  hid_t sp = H5Screate(H5S_SCALAR);
+  hid_t a = H5Acreate2(obj, name, t, sp, H5P_DEFAULT, H5P_DEFAULT);
+  const char* c = value.c_str();
+  if (a >= 0) H5Awrite(a, t, &c), H5Aclose(a);
+  H5Sclose(sp);
+  H5Tclose(t);
+}
+
+// Applies the edit script; returns the length to truncate the file to (0: none).
+std::size_t edit(const fs::path& file, Input& in) {
+  hid_t fid = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  if (fid < 0) return 0;
+  const std::vector<std::string> paths = object_paths(fid);
+  std::size_t truncate_to = 0;
+  static const char* kAttrs[] = {"format", "complete", "spec_toml", "master_seed", "units", "sixdof_version"};
+  for (int ops = 0; ops < 8 && in.n; ++ops) {
+    const std::uint8_t op = in.byte() % 7;
+    const std::string& path = paths[in.byte() % paths.size()];
+    switch (op) {
+      case 0: H5Ldelete(fid, path.c_str(), H5P_DEFAULT); break;
+      case 1: {  // replace by a 1-D dataset of another length and type
+        const hsize_t len = in.byte() % 9;
+        static const hid_t* kTypes[] = {&H5T_NATIVE_DOUBLE_g, &H5T_NATIVE_INT32_g, &H5T_NATIVE_INT64_g,
+                                        &H5T_NATIVE_UCHAR_g};
+        const hid_t type = *kTypes[in.byte() % 4];
+        H5Ldelete(fid, path.c_str(), H5P_DEFAULT);
+        hid_t sp = H5Screate_simple(1, &len, nullptr);
+        hid_t d = H5Dcreate2(fid, path.c_str(), type, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+        if (d >= 0) {
+          std::string buf = in.bytes(static_cast<std::size_t>(len) * H5Tget_size(type));
+          buf.resize(static_cast<std::size_t>(len) * H5Tget_size(type), '\0');
+          if (len) H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data());
+          H5Dclose(d);
+        }
+        H5Sclose(sp);
+        break;
+      }
+      case 2: {  // a string attribute with arbitrary text
+        hid_t o = H5Oopen(fid, (in.byte() & 1) ? "/" : path.c_str(), H5P_DEFAULT);
+        const char* name = kAttrs[in.byte() % 6];
+        const std::string value = in.bytes(in.byte() % 32);
+        if (o >= 0) set_string_attribute(o, name, value), H5Oclose(o);
+        break;
+      }
+      case 3: {  // delete an attribute
+        hid_t o = H5Oopen(fid, (in.byte() & 1) ? "/" : path.c_str(), H5P_DEFAULT);
+        if (o >= 0) H5Adelete(o, kAttrs[in.byte() % 6]), H5Oclose(o);
+        break;
+      }
+      case 4: {  // overwrite one element of a dataset with raw bytes
+        hid_t d = H5Dopen2(fid, path.c_str(), H5P_DEFAULT);
+        if (d < 0) break;
+        hid_t t = H5Dget_type(d);
+        hid_t sp = H5Dget_space(d);
+        const hssize_t npts = H5Sget_simple_extent_npoints(sp);
+        if (npts > 0 && H5Sget_simple_extent_ndims(sp) == 1 && H5Tget_class(t) != H5T_STRING) {
+          const hsize_t at = in.byte() % static_cast<hsize_t>(npts), one = 1;
+          H5Sselect_hyperslab(sp, H5S_SELECT_SET, &at, nullptr, &one, nullptr);
+          hid_t ms = H5Screate_simple(1, &one, nullptr);
+          std::string buf = in.bytes(H5Tget_size(t));
+          buf.resize(H5Tget_size(t), '\0');
+          H5Dwrite(d, t, ms, sp, H5P_DEFAULT, buf.data());
+          H5Sclose(ms);
+        }
+        H5Sclose(sp);
+        H5Tclose(t);
+        H5Dclose(d);
+        break;
+      }
+      case 5: truncate_to = 1 + in.byte() * 64u; break;
+      case 6: {  // a 2-D dataset of another shape
+        const hsize_t dims[2] = {static_cast<hsize_t>(in.byte() % 7), static_cast<hsize_t>(in.byte() % 7)};
+        H5Ldelete(fid, path.c_str(), H5P_DEFAULT);
+        hid_t sp = H5Screate_simple(2, dims, nullptr);
+        hid_t d = H5Dcreate2(fid, path.c_str(), H5T_NATIVE_DOUBLE, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+        if (d >= 0) H5Dclose(d);
+        H5Sclose(sp);
+        break;
+      }
+    }
+  }
+  H5Fclose(fid);
+  return truncate_to;
+}
+
+template <class F>
+void reader(F&& f) {
+  fuzz::expect_typed<batch::StoreError>(f);
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  static const std::vector<unsigned char> templates[2] = {make_template(false), make_template(true)};
+  static const fs::path file = fuzz::scratch("store.h5");
+  static const fs::path csv = fuzz::scratch("store.stats.csv");
+  Input in{data, size};
+  const auto& t = templates[in.byte() & 1];
+  fuzz::write_file(file, t.data(), t.size());
+  if (const std::size_t cut = edit(file, in); cut && cut < t.size()) fs::resize_file(file, cut);
+
+  reader([&] { batch::BatchStore::is_complete(file); });
+  reader([&] { batch::read_dispersion_parameters(file); });
+  std::size_t variants = 0;
+  reader([&] { variants = batch::read_variants(file).size(); });
+  reader([&] {
+    for (const std::string& id : batch::read_case_ids(file)) batch::read_case_data(file, id);
+  });
+  for (std::size_t v = 0; v <= std::min<std::size_t>(variants, 8); ++v)
+    reader([&] { batch::read_variant_history(file, v); });
+  reader([&] { batch::write_monte_carlo_statistics(file, csv); });
+  reader([&] {
+    batch::BatchStore s = batch::BatchStore::open_for_resume(file, kSpec);
+    const std::vector<batch::VariantStatus> st = s.statuses();
+    TimeHistory th;
+    th.names = {"altitudeMsl_ft"};
+    th.units = {"ft"};
+    th.time_s = {0.0};
+    th.columns = {{3.0}};
+    for (std::size_t v = 0; v < std::min<std::size_t>(st.size(), 8); ++v) {
+      s.write_data(v, th);
+      s.write_status(v, batch::VariantStatus::Ok, "fuzz");
+    }
+    s.flush();
+  });
+  return 0;
+}

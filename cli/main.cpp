@@ -1,5 +1,6 @@
 // sixdof command line: parses arguments and dispatches to cli/commands.cpp.
 #include <CLI/CLI.hpp>
+#include <cstdlib>
 #include <iostream>
 
 #include "cli/commands.hpp"
@@ -136,7 +137,12 @@ int main(int argc, char** argv) {
     if (*compare) return cmd_compare(opt, cmp_ids, cmp_all, cmp_results, cmp_out);
   } catch (const std::exception& e) {
     std::cerr << "sixdof: error: " << e.what() << "\n";
-    return 2;
+    // Without the at-exit handlers: HDF5 1.10 crashes in its own at-exit
+    // close of a file whose close failed (disk full, docs/reliability.md).
+    // Every store is flushed where it matters and survives SIGKILL by design.
+    std::cout.flush();
+    std::cerr.flush();
+    std::_Exit(2);
   }
   return 0;
 }

@@ -80,7 +80,10 @@ class ScenarioReader {
   // Every key of t must be in `allowed`: a misspelt key is an error, never ignored.
   void only_keys(const toml::table& t, std::initializer_list<const char*> allowed, const std::string& path) const {
     for (const auto& [k, v] : t) {
-      const bool ok = std::any_of(allowed.begin(), allowed.end(), [&](const char* a) { return k.str() == a; });
+      // The key is named (not the binding k) inside the lambda: clang before
+      // 16 cannot capture structured bindings (the sanitizer/fuzz build).
+      const std::string_view key = k.str();
+      const bool ok = std::any_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; });
       if (!ok) fail(&v, "unknown key '" + std::string(k.str()) + "' in " + (path.empty() ? "the top level" : "[" + path + "]"));
     }
   }

@@ -1,6 +1,7 @@
 find_package(GTest REQUIRED)
 # Every tests/<area>/*.cpp goes into one test binary; ctest sees each TEST.
 file(GLOB SIXDOF_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
+list(FILTER SIXDOF_TEST_SOURCES EXCLUDE REGEX "/tests/fuzz/")  # libFuzzer targets: tests/fuzz/CMakeLists.txt
 add_executable(sixdof_tests ${SIXDOF_TEST_SOURCES})
 target_link_libraries(sixdof_tests PRIVATE sixdof_core sixdof_reference sixdof_outputs sixdof_batch sixdof_sweeps GTest::gtest GTest::gtest_main)
 target_compile_definitions(sixdof_tests PRIVATE
@@ -8,6 +9,9 @@ target_compile_definitions(sixdof_tests PRIVATE
   SIXDOF_TEST_CASES_DIR="${SIXDOF_CASES_DIR}"
   SIXDOF_TEST_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures"
   SIXDOF_BINARY="$<TARGET_FILE:sixdof>")
+# tests/reliability damage stores through the HDF5 API itself.
+target_include_directories(sixdof_tests PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
+target_link_libraries(sixdof_tests PRIVATE ${HDF5_C_LIBRARIES} ${HDF5_LIBRARIES})
 add_dependencies(sixdof_tests sixdof)  # the CLI tests run the executable
 include(GoogleTest)
 gtest_discover_tests(sixdof_tests DISCOVERY_TIMEOUT 60)

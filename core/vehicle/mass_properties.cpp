@@ -21,7 +21,7 @@ MassProperties load_mass_properties(const std::filesystem::path& file,
   model.evaluate(ws);
   auto si = [&](const char* id) {
     const int slot = model.require(id);
-    const daveml::UnitToSi u = daveml::unit_to_si(model.units(slot));
+    const daveml::UnitToSi u = daveml::variable_unit_to_si(model, slot);
     return ws[static_cast<std::size_t>(slot)] * u.scale + u.offset;
   };
   MassProperties mp;

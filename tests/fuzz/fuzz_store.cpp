@@ -9,6 +9,7 @@
 #include <hdf5.h>
 
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -209,5 +210,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     s.flush();
   });
+  // Every reader closes what it opens, on success and on error: a leaked
+  // identifier keeps the file open (and its memory) for the process's life.
+  if (const ssize_t open = H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_ALL); open != 0) {
+    std::fprintf(stderr, "%zd HDF5 identifiers left open\n", open);
+    std::abort();
+  }
   return 0;
 }

@@ -87,6 +87,8 @@ inline const fs::path kFixtures = SIXDOF_TEST_FIXTURES_DIR;
 inline fs::path data_dir_with_fixtures(const fs::path& root) {
   const fs::path d = root / "data";
   fs::create_directories(d / "models");
+  for (const auto& e : fs::directory_iterator(kData))
+    if (e.path().filename() != "models") fs::create_symlink(e.path(), d / e.path().filename());
   for (const auto& e : fs::directory_iterator(kData / "models")) fs::create_symlink(e.path(), d / "models" / e.path().filename());
   fs::create_symlink(kFixtures / "reliability", d / "models" / "reliability");
   return d;

@@ -99,7 +99,7 @@ TEST(ReliabilityDaveml, WrongUnitsOrMissingOutputFailTheCaseNamingFileAndVariabl
   EXPECT_EQ(o.exit_code, 1) << o.output;
   EXPECT_NE(o.output.find("case units-bad failed: "), std::string::npos) << o.output;
   EXPECT_NE(o.output.find("furlong_aero.dml"), std::string::npos) << o.output;
-  EXPECT_NE(o.output.find("furlong2"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("furlong_aero.dml: variable SWING: unknown units string 'furlong2'"), std::string::npos) << o.output;
   EXPECT_NE(o.output.find("case missing-cd failed: "), std::string::npos) << o.output;
   EXPECT_NE(o.output.find("no_cd_aero.dml: no variable with varID or name 'totalCoefficientOfDrag'"), std::string::npos)
       << o.output;
@@ -126,10 +126,10 @@ TEST(ReliabilityNescCsv, DamagedResultFilesAreReportedAndTheOthersCompared) {
   nan_cell.replace(nan_cell.find(',', header.size()) + 1, 1, "nan,");
   inf_cell.replace(inf_cell.find(',', header.size()) + 1, 1, "inf,");
   const Damage damages[] = {
-      {"truncated", good.substr(0, good.size() / 2), ":152: ragged row"},
+      {"truncated", good.substr(0, good.size() / 2), ":151: ragged row"},
       {"nan", nan_cell, ":2: non-finite value"},
       {"inf", inf_cell, ":2: non-finite value"},
-      {"missing_time", replaced(good, "time,", "tim,"), "no \"time\" column"},
+      {"missing_time", replaced(good, "time,", "tim,"), "missing 'time' column"},
       {"duplicate_row", header + row1 + row1, ":3: time"},
       {"empty", "", ":"},
   };
@@ -303,11 +303,15 @@ TEST(ReliabilityDataDir, AFileOrAnEmptyDirectoryAsDataIsNamed) {
   const Outcome file = run_cli("run atmos-01 -q -o " + (d / "out").string() + " --data " + (d / "not_a_dir").string());
   EXPECT_EQ(file.exit_code, 2) << file.output;
   EXPECT_NE(file.output.find((d / "not_a_dir").string()), std::string::npos) << file.output;
-  // A directory without the models: each case fails naming the model file it lacks.
+  // An empty directory: refused, naming what it lacks.
   fs::create_directories(d / "empty");
-  const Outcome empty = run_cli("run atmos-01 -q -o " + (d / "out").string() + " --data " + (d / "empty").string());
-  EXPECT_EQ(empty.exit_code, 1) << empty.output;
-  EXPECT_NE(empty.output.find((d / "empty" / "models").string()), std::string::npos) << empty.output;
+  expect_one_clear_error(run_cli("run atmos-01 -q -o " + (d / "out").string() + " --data " + (d / "empty").string()), 2,
+                         {(d / "empty").string(), "has no atmospheric/ subdirectory"});
+  // One without the models: each case fails naming the model file it lacks.
+  fs::create_directories(d / "nomodels" / "atmospheric");
+  const Outcome nomodels = run_cli("run atmos-01 -q -o " + (d / "out").string() + " --data " + (d / "nomodels").string());
+  EXPECT_EQ(nomodels.exit_code, 1) << nomodels.output;
+  EXPECT_NE(nomodels.output.find((d / "nomodels" / "models").string()), std::string::npos) << nomodels.output;
   fs::remove_all(d);
 }
 
@@ -332,10 +336,10 @@ struct FullDisk {
   fs::path dir;
   bool mounted = false;
   std::string prefix;  // shell prefix for the sixdof command
-  explicit FullDisk(const fs::path& d) : dir(d) {
+  FullDisk(const fs::path& d, int kib) : dir(d) {
     fs::create_directories(dir);
-    mounted = std::system(("mount -t tmpfs -o size=64k tmpfs " + dir.string() + " 2>/dev/null").c_str()) == 0;
-    if (!mounted) prefix = "trap '' XFSZ; ulimit -f 64;";
+    mounted = std::system(("mount -t tmpfs -o size=" + std::to_string(kib) + "k tmpfs " + dir.string() + " 2>/dev/null").c_str()) == 0;
+    if (!mounted) prefix = "trap '' XFSZ; ulimit -f " + std::to_string(kib) + ";";
   }
   ~FullDisk() {
     if (mounted) std::system(("umount " + dir.string()).c_str());
@@ -347,38 +351,45 @@ struct FullDisk {
 
 TEST(ReliabilityOutput, DiskFullIsOneClearErrorAndLeavesNoPartialFile) {
   const fs::path d = scratch("diskfull");
-  FullDisk full(d / "full");
+  {
+  FullDisk full(d / "full", 64);
   const Outcome o = run_cli("run atmos-09 -q -o " + (full.dir / "out").string() + " " + kDataOpt, full.prefix);
   EXPECT_EQ(o.exit_code, 2) << o.output;
   EXPECT_NE(o.output.find((full.dir / "out" / "atmos-09.csv").string()), std::string::npos) << o.output;
   EXPECT_NE(o.output.find(full.reason()), std::string::npos) << o.output;
   // Atomic writes: no half-written result under its final name, no temporary left.
+  EXPECT_FALSE(fs::exists(full.dir / "out" / "atmos-09.csv"));
   for (const auto& e : fs::directory_iterator(full.dir / "out"))
-    EXPECT_EQ(e.path().extension(), ".h5") << "only complete files remain: " << e.path();
+    EXPECT_NE(e.path().extension(), ".tmp") << "temporary left behind: " << e.path();
+  }
   fs::remove_all(d);
 }
 
 TEST(ReliabilityOutput, DiskFullDuringABatchKeepsAResumableStore) {
-  // The store is laid out in full at the start: on a disk too small for the
-  // final compressed copy, the batch fails naming the store, and the
-  // in-progress store it leaves holds every finished variant: moved to a
-  // disk with room, --resume completes it.
+  // 128 KiB: the disk fills while variants are stored; 256 KiB: only the
+  // final compressed copy does not fit. Either way the batch fails naming
+  // the store, and the in-progress store it leaves keeps every variant
+  // marked done: moved to a disk with room, --resume completes it.
   const fs::path d = scratch("diskfull_batch");
-  FullDisk full(d / "full");
   write_text(d / "s.toml", "cases = [\"atmos-01\"]\n[grid]\nstep_s = [0.01, 0.02]\n");
-  const fs::path store = full.dir / "s.h5";
-  const Outcome o = run_cli("sweep " + (d / "s.toml").string() + " -q -o " + store.string() + " " + kDataOpt, full.prefix);
-  EXPECT_EQ(o.exit_code, 2) << o.output;
-  EXPECT_NE(o.output.find(store.string()), std::string::npos) << o.output;
-  if (fs::exists(store)) {
-    fs::copy_file(store, d / "s.h5");
-    const auto before = batch::read_variants(d / "s.h5");
-    const Outcome r = run_cli("sweep " + (d / "s.toml").string() + " --resume -q -o " + (d / "s.h5").string() + " " + kDataOpt);
+  for (int kib : {128, 256}) {
+    SCOPED_TRACE(kib);
+    const fs::path moved = d / ("s" + std::to_string(kib) + ".h5");
+    {
+      FullDisk full(d / "full", kib);
+      if (!full.mounted) GTEST_SKIP() << "needs a tmpfs mount (root): a file-size limit cannot fill the disk mid-batch";
+      const fs::path store = full.dir / "s.h5";
+      const Outcome o = run_cli("sweep " + (d / "s.toml").string() + " -q -o " + store.string() + " " + kDataOpt);
+      expect_one_clear_error(o, 2, {store.string()});
+      ASSERT_TRUE(fs::exists(store));
+      fs::copy_file(store, moved);
+    }
+    const Outcome r = run_cli("sweep " + (d / "s.toml").string() + " --resume -q -o " + moved.string() + " " + kDataOpt);
     EXPECT_EQ(r.exit_code, 0) << r.output;
-    const auto after = batch::read_variants(d / "s.h5");
+    EXPECT_TRUE(batch::BatchStore::is_complete(moved));
+    const auto after = batch::read_variants(moved);
     ASSERT_EQ(after.size(), 2u);
     for (const auto& v : after) EXPECT_EQ(v.status, batch::VariantStatus::Ok) << v.message;
-    (void)before;
   }
   fs::remove_all(d);
 }

@@ -63,7 +63,9 @@ TEST(ReliabilityNumerical, FaultyVariantsAreStoppedNamedAndTheBatchGoesOn) {
     EXPECT_LT(t, 30.0);
     const TimeHistory h = batch::read_variant_history(store, i);
     EXPECT_GE(h.rows(), 2u) << "records before the fault are kept";
-    if (h.rows() > 0) EXPECT_LE(h.time_s.back(), t + 1e-9);
+    if (h.rows() > 0) {
+      EXPECT_LE(h.time_s.back(), t + 1e-9);
+    }
     if (v.row.case_id == "fault-table") {
       EXPECT_NE(v.message.find("fault_table_aero.dml: table input mach = "), std::string::npos);
       EXPECT_NE(v.message.find("outside its breakpoints [1.25, 2]"), std::string::npos);

@@ -313,11 +313,19 @@ std::vector<Model::ShotResult> Model::run_check_data() const {
   return results;
 }
 
+UnitToSi variable_unit_to_si(const Model& model, int slot) {
+  try {
+    return unit_to_si(model.units(slot));
+  } catch (const UnitError& e) {
+    throw UnitError(model.file().string() + ": variable " + model.varID(slot) + ": " + e.what());
+  }
+}
+
 Port bind_port(const Model& model, std::string_view name, bool required) {
   Port p;
   p.slot = required ? model.require(name) : model.find(name);
   if (p.slot >= 0) {
-    const UnitToSi u = unit_to_si(model.units(p.slot));
+    const UnitToSi u = variable_unit_to_si(model, p.slot);
     p.scale = u.scale;
     p.offset = u.offset;
   }

@@ -160,5 +160,7 @@ Port bind_port(const Model& model, std::string_view varID_or_name, bool required
 // ("kgm" = kg*m^2, "nim_h", "lb" = lbf, "s_r", "ft_d"). Angles convert to rad,
 // temperatures to K. Throws UnitError naming the unit if it is not understood.
 UnitToSi unit_to_si(std::string_view units);
+// unit_to_si of a variable's units; the UnitError names the file and the variable.
+UnitToSi variable_unit_to_si(const Model& model, int slot);
 
 }  // namespace sixdof::daveml

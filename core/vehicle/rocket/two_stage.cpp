@@ -5,7 +5,7 @@
 namespace sixdof {
 namespace {
 
-double si_scale(const daveml::Model& m, int slot) { return daveml::unit_to_si(m.units(slot)).scale; }
+double si_scale(const daveml::Model& m, int slot) { return daveml::variable_unit_to_si(m, slot).scale; }
 
 }  // namespace
 

@@ -36,6 +36,7 @@ RunSettings run_settings(const CommonOptions& opt) {
     s.step_from_scenario = true;
   }
   s.atmosphere = sweeps::parse_atmosphere_form(opt.atmosphere);
+  s.stop_outside_tables = opt.stop_outside_tables;
   s.gravity_direction = sweeps::parse_gravity_direction(opt.gravity_direction);
   s.trim_definition = trim_definition_from_name(opt.trim_definition);
   return s;

@@ -20,6 +20,7 @@ struct CommonOptions {
   std::string atmosphere = "equations";
   std::string gravity_direction = "full";
   std::string trim_definition = "hold-local-level";
+  bool stop_outside_tables = false;  // RunSettings::stop_outside_tables
   bool quiet = false;
 };
 

@@ -23,6 +23,8 @@ int main(int argc, char** argv) {
     sub->add_option("--trim-definition", opt.trim_definition,
                     "aircraft trim: zero-inertial-rate | follow-earth-curvature-pitch | hold-local-level")
         ->capture_default_str();
+    sub->add_flag("--stop-outside-tables", opt.stop_outside_tables,
+                  "fail a case when a DAVE-ML table input leaves its breakpoints (default: hold the end value)");
   };
 
   auto* cases = app.add_subcommand("cases", "list the case ids, whether each runs, and what it verifies\n  example: sixdof cases");

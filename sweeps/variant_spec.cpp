@@ -181,7 +181,8 @@ VariantSpec read_variant_spec(const std::filesystem::path& file, const reference
   }
   const ScenarioReader r(file, root);
   try {
-    r.only_keys(root, {"name", "cases", "grid", "error_control", "monte_carlo"}, "");
+    r.only_keys(root, {"name", "cases", "grid", "error_control", "monte_carlo", "stop_outside_tables"}, "");
+    if (root.get("stop_outside_tables")) spec.stop_outside_tables = r.boolean(root, "stop_outside_tables", "stop_outside_tables");
     spec.name = root.get("name") ? r.string(root, "name", "name") : file.stem().string();
     const toml::node* cases = root.get("cases");
     if (!cases) r.fail(&root, "missing key 'cases' (a list of case ids, or \"all\")");
@@ -329,6 +330,7 @@ std::pair<Scenario, RunSettings> materialize(const VariantSpec& spec, const Vari
   rs.step_s = v.step_s;
   rs.step_from_scenario = v.step_s == 0.0;
   rs.error_control = spec.error_control;
+  rs.stop_outside_tables = spec.stop_outside_tables;
   rs.atmosphere = parse_atmosphere_form(v.atmosphere);
   rs.gravity_direction = parse_gravity_direction(v.gravity_direction);
   rs.recording_lag_steps = v.recording_lag_frames;

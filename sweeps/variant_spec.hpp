@@ -51,6 +51,8 @@ struct VariantSpec {
   std::vector<std::string> constants{"si"};
   std::vector<int> recording_lag_frames{0};
   ErrorControl error_control;
+  // Top-level `stop_outside_tables = true`: RunSettings::stop_outside_tables for every variant.
+  bool stop_outside_tables = false;
   // Monte-Carlo: samples = 0 means no dispersion (one run per grid point).
   long samples = 0;
   std::uint64_t seed = 0;

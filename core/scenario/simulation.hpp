@@ -30,10 +30,12 @@ struct RunSettings : LoopSettings {
   GravityDirection gravity_direction = GravityDirection::FullVector;
   // How an aircraft case's trim defines "straight and level" (core/trim/).
   TrimDefinition trim_definition = TrimDefinition::HoldLocalLevel;
-  // A DAVE-ML table input outside its breakpoints where the table does not
-  // extrapolate stops the run (daveml::LoadOptions::stop_outside_tables)
-  // instead of holding the end value: the model's data no longer covers it.
-  bool stop_outside_tables = true;
+  // true: a DAVE-ML table input outside its breakpoints where the table does
+  // not extrapolate stops the run (daveml::LoadOptions::stop_outside_tables)
+  // instead of holding the end value. Off by default: holding is the DAVE-ML
+  // rule, the NESC tools did it, and the NESC cases rely on it (the F-16
+  // trim iterates beyond Mach 1, case 17 lifts off at alpha -35 deg).
+  bool stop_outside_tables = false;
 };
 
 struct Vehicle {

@@ -38,6 +38,7 @@ TEST(ReliabilityNumerical, FaultyVariantsAreStoppedNamedAndTheBatchGoesOn) {
   derived_case(catalog, "atmos-09", "fault-table", "reliability/fault_table_aero.dml");
   write_text(root / "faults.toml",
              "name = \"faults\"\ncases = [\"atmos-09\", \"fault-nonfinite\", \"fault-table\"]\n"
+             "stop_outside_tables = true\n"
              "[grid]\nintegrator = [\"rk4\", \"dp54\"]\nstep_s = [0.01]\n");
   const fs::path store = root / "faults.h5";
   const Outcome o = run_cli("sweep " + (root / "faults.toml").string() + " -q -o " + store.string() + " --data " +

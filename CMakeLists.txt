@@ -31,6 +31,13 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 # x86-64 baseline, which has no FMA; it matters with -march=native).
 add_compile_options(-ffp-contract=off)
 
+# libFuzzer targets in tests/fuzz (clang only): every library is built with
+# coverage, ASan and UBSan (scripts/sanitize.sh, scripts/fuzz.sh, docs/reliability.md).
+option(SIXDOF_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)
+if(SIXDOF_FUZZ)
+  include(tests/fuzz/instrument.cmake)
+endif()
+
 # Where the NESC data lives when neither --data nor $SIXDOF_DATA is given:
 # ../shared/nesc next to the checkout.
 set(SIXDOF_DEFAULT_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/nesc" CACHE PATH "Default NESC data directory")
@@ -54,4 +61,7 @@ add_subdirectory(bench)
 if(SIXDOF_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(SIXDOF_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -24,6 +24,7 @@ struct CommonOptions {
   std::string gravity_direction = "full";
   std::string trim_definition = "hold-local-level";
   std::string inertia_rate_term = "omitted";
+  bool stop_outside_tables = false;  // RunSettings::stop_outside_tables
   bool quiet = false;
 };
 

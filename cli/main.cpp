@@ -1,5 +1,6 @@
 // sixdof command line: parses arguments and dispatches to cli/commands.cpp.
 #include <CLI/CLI.hpp>
+#include <cstdlib>
 #include <iostream>
 
 #include "cli/commands.hpp"
@@ -28,6 +29,8 @@ int main(int argc, char** argv) {
     sub->add_option("--inertia-rate-term", opt.inertia_rate_term,
                     "case 17: the k J-dot omega term of Euler's equation with varying inertia: omitted | half | full")
         ->capture_default_str();
+    sub->add_flag("--stop-outside-tables", opt.stop_outside_tables,
+                  "fail a case when a DAVE-ML table input leaves its breakpoints (default: hold the end value)");
   };
 
   auto* cases = app.add_subcommand("cases", "list the case ids, whether each runs, and what it verifies\n  example: sixdof cases");
@@ -193,7 +196,12 @@ int main(int argc, char** argv) {
     if (*compare) return cmd_compare(opt, cmp_ids, cmp_all, cmp_results, cmp_out);
   } catch (const std::exception& e) {
     std::cerr << "sixdof: error: " << e.what() << "\n";
-    return 2;
+    // Without the at-exit handlers: HDF5 1.10 crashes in its own at-exit
+    // close of a file whose close failed (disk full, docs/reliability.md).
+    // Every store is flushed where it matters and survives SIGKILL by design.
+    std::cout.flush();
+    std::cerr.flush();
+    std::_Exit(2);
   }
   return 0;
 }

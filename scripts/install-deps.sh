@@ -6,6 +6,7 @@ pkgs=(build-essential cmake pkg-config libeigen3-dev libtbb-dev libhdf5-dev libc
 pkgs+=(liberfa-dev)  # ERFA: time scales, IAU-76/80 Earth orientation, Sun/Moon ephemeris (orbital cases)
 pkgs+=(chromium)     # headless browser for the HTML report test (tests/report)
 pkgs+=(libopenmpi-dev openmpi-bin)  # optional for the build; batches under mpirun and their tests
+pkgs+=(clang libclang-rt-14-dev)  # scripts/sanitize.sh and scripts/fuzz.sh: ASan + UBSan builds, libFuzzer
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -64,7 +64,7 @@ bool lane_eligible(const Scenario& s, const RunSettings& settings) {
   const bool fixed_explicit = k == IntegratorKind::Euler || k == IntegratorKind::Rk2Heun || k == IntegratorKind::Rk3 ||
                               k == IntegratorKind::Rk4 || k == IntegratorKind::AdamsBashforthMoulton4;
   return s.runnable && s.category == "atmospheric" && !s.aircraft && !s.orbital && !s.rocket && fixed_explicit &&
-         settings.recording_lag_steps == 0;
+         settings.recording_lag_steps == 0 && !settings.stop_outside_tables;  // no per-lane excursion slot
 }
 
 bool lane_compatible(const Scenario& a, const Scenario& b) {

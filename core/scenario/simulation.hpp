@@ -33,6 +33,12 @@ struct RunSettings : LoopSettings {
   TrimDefinition trim_definition = TrimDefinition::HoldLocalLevel;
   // The two-stage rocket's J-dot omega term and moment transfer (case 17).
   RocketOptions rocket;
+  // true: a DAVE-ML table input outside its breakpoints where the table does
+  // not extrapolate stops the run (daveml::LoadOptions::stop_outside_tables)
+  // instead of holding the end value. Off by default: holding is the DAVE-ML
+  // rule, the NESC tools did it, and the NESC cases rely on it (the F-16
+  // trim iterates beyond Mach 1, case 17 lifts off at alpha -35 deg).
+  bool stop_outside_tables = false;
 };
 
 struct Vehicle {
@@ -41,7 +47,7 @@ struct Vehicle {
 };
 
 // Reads the scenario's DAVE-ML models from <data>/models/.
-Vehicle load_vehicle(const Scenario& scenario, const std::filesystem::path& data_dir);
+Vehicle load_vehicle(const Scenario& scenario, const std::filesystem::path& data_dir, bool stop_outside_tables = false);
 
 // Everything derived from the state at one instant (SI).
 struct Observation {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <sstream>
 #include <type_traits>
 
 #include "core/vehicle/daveml/program.hpp"
@@ -15,6 +16,7 @@ namespace sixdof::daveml {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 const std::shared_ptr<const Model::Impl>& empty_impl() {
   static const std::shared_ptr<const Model::Impl> e = std::make_shared<const Model::Impl>();
@@ -36,7 +38,10 @@ double root(double x, double n) {
 // template so that the scalar instance compiles as it did before the lanes,
 // inlined into execute().
 template <std::size_t kStride>
-[[gnu::always_inline]] inline double lookup(const Model::Impl& m, const Table& t, const double* ws) {
+// The scalar instance (kStride 1) also records the first input outside a held
+// table range in the excursion slot (stop_outside_tables); a lane workspace
+// has no excursion slot per lane, so packs never run with that option.
+[[gnu::always_inline]] inline double lookup(const Model::Impl& m, const Table& t, double* ws) {
   std::array<double, kMaxTableDims> weight;
   std::array<std::int32_t, kMaxTableDims> step;
   std::int32_t base = t.data_offset;
@@ -44,6 +49,16 @@ template <std::size_t kStride>
     const TableDim& dim = m.dims[static_cast<std::size_t>(t.dim_begin + d)];
     double x = ws[static_cast<std::size_t>(dim.input_slot) * kStride];
     if (std::isnan(x)) return kNaN;
+    if constexpr (kStride == 1) {
+      if (m.excursion_slot >= 0 && ws[m.excursion_slot] == 0.0) {
+        // Outside the breakpoints on a held side (hold_lo/hi are -+inf where extrapolation is allowed).
+        const double* bp0 = m.breakpoints.data() + dim.bp_offset;
+        if ((x < bp0[0] && dim.hold_lo > -kInf) || (x > bp0[dim.n - 1] && dim.hold_hi < kInf)) {
+          ws[m.excursion_slot] = 1.0 + t.dim_begin + d;
+          ws[m.excursion_slot + 1] = x;
+        }
+      }
+    }
     x = std::max(x, dim.min_attr);
     x = std::min(x, dim.max_attr);
     x = std::max(x, dim.hold_lo);
@@ -89,6 +104,20 @@ template <std::size_t kStride>
     if (w != 0.0) acc += w * data[off];  // skipping w == 0 keeps exact breakpoint values exact
   }
   return acc;
+}
+
+// Cold path of evaluate(): names the table input, its value and the range.
+[[noreturn]] void throw_table_excursion(const Model::Impl& m, std::span<const double> ws) {
+  const auto k = static_cast<std::size_t>(ws[static_cast<std::size_t>(m.excursion_slot)]) - 1;
+  const TableDim& dim = m.dims[k];
+  const VarInfo& v = m.vars[static_cast<std::size_t>(dim.input_slot)];
+  const double* bp = m.breakpoints.data() + dim.bp_offset;
+  std::ostringstream o;
+  o.precision(10);
+  o << m.file.string() << ": table input " << v.varID << " = " << ws[static_cast<std::size_t>(m.excursion_slot) + 1]
+    << " " << v.units << " is outside its breakpoints [" << bp[0] << ", " << bp[dim.n - 1]
+    << "] and the table does not extrapolate there";
+  throw TableRangeError(o.str());
 }
 
 // The value of one arithmetic/logic instruction: the single definition of the
@@ -233,7 +262,13 @@ void Model::evaluate(std::span<double> ws) const {
     throw std::invalid_argument(m.file.string() + ": workspace has " + std::to_string(ws.size()) +
                                 " slots, model needs " + std::to_string(m.init_ws.size()));
   std::copy(m.init_ws.begin() + m.const_begin, m.init_ws.begin() + m.lit_end, ws.begin() + m.const_begin);
+  if (m.excursion_slot < 0) {
+    execute(m, ws.data());
+    return;
+  }
+  ws[static_cast<std::size_t>(m.excursion_slot)] = 0.0;
   execute(m, ws.data());
+  if (ws[static_cast<std::size_t>(m.excursion_slot)] != 0.0) throw_table_excursion(m, ws);
 }
 
 namespace {
@@ -410,11 +445,19 @@ std::vector<Model::ShotResult> Model::run_check_data() const {
   return results;
 }
 
+UnitToSi variable_unit_to_si(const Model& model, int slot) {
+  try {
+    return unit_to_si(model.units(slot));
+  } catch (const UnitError& e) {
+    throw UnitError(model.file().string() + ": variable " + model.varID(slot) + ": " + e.what());
+  }
+}
+
 Port bind_port(const Model& model, std::string_view name, bool required) {
   Port p;
   p.slot = required ? model.require(name) : model.find(name);
   if (p.slot >= 0) {
-    const UnitToSi u = unit_to_si(model.units(p.slot));
+    const UnitToSi u = variable_unit_to_si(model, p.slot);
     p.scale = u.scale;
     p.offset = u.offset;
   }

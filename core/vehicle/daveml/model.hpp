@@ -47,6 +47,17 @@ struct LoadOptions {
   // inputs (for an input it is the default value); an unknown variable or one
   // that is computed (calculation or function output) is a ModelError.
   std::vector<std::pair<std::string, double>> overrides;
+  // DAVE-ML holds a table input at its first/last breakpoint unless the file
+  // allows extrapolation (DAVEML.md §2.9). With this set, evaluate() throws
+  // TableRangeError instead when an input lies outside the breakpoints on a
+  // side without extrapolation: the table no longer describes that state
+  // (a variant leaving the model's data is stopped, not silently held).
+  bool stop_outside_tables = false;
+};
+
+// A table input outside its breakpoints (LoadOptions::stop_outside_tables).
+struct TableRangeError : ModelError {
+  explicit TableRangeError(const std::string& what) : ModelError(what) {}
 };
 
 class Model {
@@ -187,5 +198,7 @@ Port bind_port(const Model& model, std::string_view varID_or_name, bool required
 // ("kgm" = kg*m^2, "nim_h", "lb" = lbf, "s_r", "ft_d"). Angles convert to rad,
 // temperatures to K. Throws UnitError naming the unit if it is not understood.
 UnitToSi unit_to_si(std::string_view units);
+// unit_to_si of a variable's units; the UnitError names the file and the variable.
+UnitToSi variable_unit_to_si(const Model& model, int slot);
 
 }  // namespace sixdof::daveml

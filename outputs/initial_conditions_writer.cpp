@@ -71,7 +71,8 @@ std::vector<Item> items_of(const InitialStateReport& r) {
   vector(S, "body_rate_wrt_eci_rad_s", vec(r.w_IB_B), rpy("bodyAngularRateWrtEi_rad_s"), "body axes");
   if (r.trim) {
     const std::string T = "initial_state.trim";
-    text(T, "definition", r.trim->definition, "straight-and-level definition the trim used");
+    text(T, "definition", std::string(trim_definition_name(r.trim->definition)),
+         "straight-and-level definition the trim used");
     scalar(T, "pitch_rad", r.trim->pitch_rad, "eulerAngle_rad_Pitch");
     scalar(T, "throttle_frac", r.trim->throttle_frac, "trimmedPilotControl_throttle");
     scalar(T, "long_stick_frac", r.trim->long_stick_frac, "trimmedPilotControl_long");
@@ -157,10 +158,10 @@ std::vector<Item> items_of(const InitialStateReport& r) {
   vector(B, "wrt_earth_deg_s", vec(r.w_EB_B, kRadToDeg));
 
   if (r.trim) {
-    const InitialTrimReport& t = *r.trim;
+    const AircraftTrim& t = *r.trim;
     const std::string T = "trim";
-    text(T, "definition", t.definition);
-    text(T, "solved", t.given ? "no: given" : "yes, " + std::to_string(t.iterations) + " Newton iterations");
+    text(T, "definition", std::string(trim_definition_name(t.definition)));
+    text(T, "solved", r.trim_given ? "no: given" : "yes, " + std::to_string(t.iterations) + " Newton iterations");
     scalar(T, "pitch_deg", t.pitch_rad * kRadToDeg, "eulerAngle_deg_Pitch");
     scalar(T, "angle_of_attack_deg", t.alpha_rad * kRadToDeg, "angleOfAttack_deg");
     scalar(T, "elevator_deg", t.elevator_rad * kRadToDeg);
@@ -169,8 +170,8 @@ std::vector<Item> items_of(const InitialStateReport& r) {
     scalar(T, "true_airspeed_m_s", t.tas_m_s, "trueAirspeed_m_s");
     scalar(T, "equivalent_airspeed_kt", t.eas_m_s / kKnotToMPerS);
     scalar(T, "mach", t.mach, "mach");
-    vector(T, "residual_dv_body_m_s2", vec(t.residual_dv_B_m_s2), "", "u', v', w' at the solution");
-    vector(T, "residual_dw_body_rad_s2", vec(t.residual_dw_B_rad_s2), "", "p', q', r' at the solution");
+    vector(T, "residual_dv_body_m_s2", vec(t.residual.dv_B_m_s2), "", "u', v', w' at the solution");
+    vector(T, "residual_dw_body_rad_s2", vec(t.residual.dw_B_rad_s2), "", "p', q', r' at the solution");
   }
   return it;
 }

@@ -101,22 +101,8 @@ InitialStateReport initial_state_report(const Scenario& scenario, const RunSetti
     AircraftFlight flight(scenario, model, settings);
     r.x = flight.initial_state();
     o = flight.observe(0.0, r.x);
-    const AircraftTrim& t = flight.trim();
-    InitialTrimReport tr;
-    tr.definition = std::string(trim_definition_name(t.definition));
-    tr.given = scenario.given_initial.has_value();
-    tr.iterations = t.iterations;
-    tr.pitch_rad = t.pitch_rad;
-    tr.alpha_rad = t.alpha_rad;
-    tr.throttle_frac = t.throttle_frac;
-    tr.long_stick_frac = t.long_stick_frac;
-    tr.elevator_rad = t.elevator_rad;
-    tr.tas_m_s = t.tas_m_s;
-    tr.eas_m_s = t.eas_m_s;
-    tr.mach = t.mach;
-    tr.residual_dv_B_m_s2 = t.residual.dv_B_m_s2;
-    tr.residual_dw_B_rad_s2 = t.residual.dw_B_rad_s2;
-    r.trim = tr;
+    r.trim = flight.trim();
+    r.trim_given = scenario.given_initial.has_value();
   } else if (scenario.rocket) {
     r.flight = "rocket";
     const TwoStageRocket rocket = TwoStageRocket::load(models / scenario.aero_model, models / scenario.inertia_model,
@@ -137,13 +123,6 @@ InitialStateReport initial_state_report(const Scenario& scenario, const RunSetti
   r.wind_N = o.v_EB_N - o.R_BN.transpose() * o.air.v_air_B_m_s;
   fill_frames(r, o.R_BI);
   return r;
-}
-
-GivenInitialState given_initial_state(const InitialStateReport& report) {
-  GivenInitialState g;
-  g.x = report.x;
-  if (report.trim) g.trim = GivenTrim{report.trim->pitch_rad, report.trim->throttle_frac, report.trim->long_stick_frac};
-  return g;
 }
 
 }  // namespace sixdof

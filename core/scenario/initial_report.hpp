@@ -14,19 +14,10 @@
 
 #include "core/earth/ellipsoid.hpp"
 #include "core/math/euler_sequences.hpp"
+#include "core/scenario/aircraft_flight.hpp"
 #include "core/scenario/simulation.hpp"
 
 namespace sixdof {
-
-struct InitialTrimReport {
-  std::string definition;         // trim_definition_name
-  bool given = false;             // taken from Scenario::given_initial, not solved
-  int iterations = 0;
-  double pitch_rad = 0.0, alpha_rad = 0.0;
-  double throttle_frac = 0.0, long_stick_frac = 0.0, elevator_rad = 0.0;
-  double tas_m_s = 0.0, eas_m_s = 0.0, mach = 0.0;
-  Vector3 residual_dv_B_m_s2 = Vector3::Zero(), residual_dw_B_rad_s2 = Vector3::Zero();
-};
 
 struct InitialStateReport {
   std::string case_id;
@@ -68,7 +59,8 @@ struct InitialStateReport {
   Vector3 w_IB_B = Vector3::Zero();   // w.r.t. inertial space
   Vector3 w_EB_B = Vector3::Zero();   // w.r.t. the Earth
 
-  std::optional<InitialTrimReport> trim;
+  std::optional<AircraftTrim> trim;   // the F-16's trim (its `state` is x)
+  bool trim_given = false;            // taken from Scenario::given_initial, not solved
 };
 
 // The initial state of `scenario` run with `settings` (models read from
@@ -76,8 +68,5 @@ struct InitialStateReport {
 // errors name the file; an aircraft trim that fails throws TrimError).
 InitialStateReport initial_state_report(const Scenario& scenario, const RunSettings& settings,
                                         const std::filesystem::path& data_dir);
-
-// The exact state of a report as a scenario's given initial state.
-GivenInitialState given_initial_state(const InitialStateReport& report);
 
 }  // namespace sixdof

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "../support/shell.hpp"
 #include "batch/batch_runner.hpp"
 #include "batch/batch_store.hpp"
 #include "batch/shards.hpp"
@@ -36,28 +37,10 @@ fs::path temp_dir(const std::string& name) {
   return d;
 }
 
-std::string slurp(const fs::path& f) {
-  std::ifstream in(f, std::ios::binary);
-  std::ostringstream o;
-  o << in.rdbuf();
-  return o.str();
-}
+using sixdof::test::slurp;
 
-struct Outcome {
-  int exit_code;
-  std::string output;
-};
-
-Outcome shell(const std::string& cmd) {
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  Outcome o{-1, {}};
-  if (!p) return o;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p)) o.output += buf.data();
-  const int status = pclose(p);
-  o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return o;
-}
+using sixdof::test::Outcome;
+constexpr auto shell = &sixdof::test::run_shell;
 
 // Why the MPI tests cannot run here, or empty if they can.
 std::string mpi_unavailable() {

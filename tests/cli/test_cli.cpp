@@ -9,6 +9,7 @@
 #include <fstream>
 #include <string>
 
+#include "../support/shell.hpp"
 #include "batch/batch_store.hpp"
 #include "outputs/hdf5_store.hpp"
 #include "reference/nesc_csv.hpp"
@@ -17,22 +18,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Outcome {
-  int exit_code;
-  std::string output;  // stdout and stderr together
-};
-
-Outcome run_cli(const std::string& args) {
-  const std::string cmd = std::string(SIXDOF_BINARY) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  EXPECT_NE(p, nullptr);
-  Outcome o{-1, {}};
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p)) o.output += buf.data();
-  const int status = pclose(p);
-  o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return o;
-}
+using sixdof::test::Outcome;
+using sixdof::test::run_cli;
 
 fs::path fresh_dir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("sixdof_cli_" + name + "_" + std::to_string(::getpid()));

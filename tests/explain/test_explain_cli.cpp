@@ -11,27 +11,15 @@
 #include <string>
 #include <vector>
 
+#include "../support/shell.hpp"
 #include "outputs/hdf5_store.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Outcome {
-  int exit_code;
-  std::string output;
-};
-
-Outcome sixdof(const std::string& args) {
-  FILE* p = popen((std::string(SIXDOF_BINARY) + " " + args + " 2>&1").c_str(), "r");
-  EXPECT_NE(p, nullptr);
-  Outcome o{-1, {}};
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p)) o.output += buf.data();
-  const int status = pclose(p);
-  o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return o;
-}
+using sixdof::test::Outcome;
+constexpr auto sixdof = &::sixdof::test::run_cli;
 
 std::vector<std::string> lines(const fs::path& file) {
   std::ifstream in(file);

@@ -14,6 +14,7 @@
 #include <map>
 #include <sstream>
 
+#include "../support/shell.hpp"
 #include "../orbital/orbital_test_support.hpp"
 #include "core/math/units.hpp"
 #include "core/scenario/initial_report.hpp"
@@ -218,7 +219,7 @@ TEST_P(NescTimeZero, AgreesWithTheConsensusSimsToTheirPrintedPrecision) {
   std::vector<RawSim> sims = raw_t0_rows(dir);
   if (s.aircraft) {  // see above: SIM 5 shares sixdof's default trim definition
     std::erase_if(sims, [](const RawSim& x) { return x.name.find("sim_05") == std::string::npos; });
-    ASSERT_EQ(r.trim->definition, "hold-local-level");
+    ASSERT_EQ(r.trim->definition, TrimDefinition::HoldLocalLevel);
   }
   ASSERT_FALSE(sims.empty());
   int compared = 0;
@@ -466,29 +467,10 @@ TEST(InitialConditions, ReaderRejectsAnotherCasesFileAndANonUnitQuaternion) {
 
 namespace {
 
-struct Outcome {
-  int exit_code;
-  std::string output;
-};
+using sixdof::test::Outcome;
+using sixdof::test::run_cli;
+using sixdof::test::slurp;
 
-Outcome run_cli(const std::string& args) {
-  const std::string cmd = std::string(SIXDOF_BINARY) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  Outcome o{-1, {}};
-  if (!p) return o;
-  char buf[4096];
-  while (std::fgets(buf, sizeof buf, p)) o.output += buf;
-  const int status = pclose(p);
-  o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return o;
-}
-
-std::string slurp(const fs::path& f) {
-  std::ifstream in(f, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // A minimal JSON grammar check (objects, arrays, strings, numbers, null):
 // enough to know another tool's JSON parser will accept the text.

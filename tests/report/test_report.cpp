@@ -14,6 +14,7 @@
 #include <sstream>
 #include <string>
 
+#include "../support/shell.hpp"
 #include "outputs/html_report.hpp"
 #include "reference/comparison.hpp"
 
@@ -22,28 +23,10 @@ using namespace sixdof;
 
 namespace {
 
-struct Outcome {
-  int exit_code;
-  std::string output;
-};
+using sixdof::test::Outcome;
+constexpr auto run = &sixdof::test::run_shell;
 
-Outcome run(const std::string& cmd) {
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  EXPECT_NE(p, nullptr);
-  Outcome o{-1, {}};
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p)) o.output += buf.data();
-  const int status = pclose(p);
-  o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return o;
-}
-
-std::string slurp(const fs::path& f) {
-  std::ifstream in(f);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using sixdof::test::slurp;
 
 std::size_t count(const std::string& text, const std::string& what) {
   std::size_t n = 0;

@@ -70,20 +70,25 @@ std::vector<Choice> candidate_choices(const Scenario& scenario, const RunSetting
   if (scenario.rocket) {
     // Case 17 (docs/case17.md): what sits above 86 km, on top of any atmosphere
     // choice (applied after it), and the J-dot omega term of Euler's equation.
-    for (const auto& [above, suffix, words] :
+    // (Copies for the captures: clang 14 cannot capture structured bindings.)
+    for (const auto& [above_choice, suffix, words] :
          {std::tuple{Above86km::Vacuum, "+vacuum-above-86km", "no atmosphere above 86 km (vacuum)"},
-          std::tuple{Above86km::Isothermal, "+isothermal-above-86km", "isothermal atmosphere above 86 km"}})
+          std::tuple{Above86km::Isothermal, "+isothermal-above-86km", "isothermal atmosphere above 86 km"}}) {
+      const Above86km above = above_choice;
       c.push_back({"upper atmosphere", std::string("--atmosphere <form>") + suffix, words, [above](Scenario&, RunSettings& s) {
                      s.atmosphere = s.atmosphere.with_above_86km(above);
                      return true;
                    }});
-    for (const auto& [k, name, words] :
+    }
+    for (const auto& [k_choice, name, words] :
          {std::tuple{InertiaRateTerm::Half, "half", "inertia-rate term -1/2 J-dot omega in Euler's equation"},
-          std::tuple{InertiaRateTerm::Full, "full", "inertia-rate term -J-dot omega in Euler's equation"}})
+          std::tuple{InertiaRateTerm::Full, "full", "inertia-rate term -J-dot omega in Euler's equation"}}) {
+      const InertiaRateTerm k = k_choice;
       c.push_back({"inertia rate", std::string("--inertia-rate-term ") + name, words, [k](Scenario&, RunSettings& s) {
                      s.rocket.inertia_rate = k;
                      return true;
                    }});
+    }
   }
   if (baseline.gravity_direction == GravityDirection::FullVector && scenario.gravitation == GravitationModel::J2)
     c.push_back({"gravity", "--gravity-direction geocentric", "gravity along geocentric radius", [](Scenario&, RunSettings& s) {

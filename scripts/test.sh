@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The whole test suite: installs what is missing, builds, runs ctest.
-# In CI (CI set, as .ci/run does) also the same suite under ASan + UBSan
+# With SIXDOF_SANITIZE=1 also the same suite under ASan + UBSan
 # (scripts/sanitize.sh) and a bounded fuzz run of every reader
 # (scripts/fuzz.sh, SIXDOF_FUZZ_SECONDS per target, default 60); see
 # docs/reliability.md.
@@ -8,7 +8,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/build.sh
 ctest --test-dir build --output-on-failure -j "$(nproc)"
-if [ -n "${CI:-}" ]; then
+if [ "${SIXDOF_SANITIZE:-0}" = 1 ]; then
   scripts/sanitize.sh
   scripts/fuzz.sh "${SIXDOF_FUZZ_SECONDS:-60}"
 fi

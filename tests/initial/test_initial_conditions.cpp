@@ -82,11 +82,15 @@ TEST_P(RoundTrip, PrintedBlockReproducesTheRunBitForBit) {
         ++differing;
   EXPECT_EQ(differing, 0u) << "values that differ between the normal run and the run from the printed block";
 
-  // The report of the given state is the same report.
+  // The report of the given state is the same report, line for line, except
+  // the F-16's "solved" line (given, not solved by Newton iterations).
+  auto without_solved = [](std::string t) {
+    if (const auto a = t.find("\nsolved = "); a != std::string::npos) t.erase(a, t.find('\n', a + 1) - a);
+    return t;
+  };
   const InitialStateReport again = initial_state_report(given, settings, SIXDOF_TEST_DATA_DIR);
-  EXPECT_EQ(initial_conditions_text(again, InitialConditionsFormat::Toml).find("[geodetic]"),
-            initial_conditions_text(report, InitialConditionsFormat::Toml).find("[geodetic]"));
-  for (int i = 0; i < 3; ++i) EXPECT_TRUE(same_bits(again.v_EB_N[i], report.v_EB_N[i]));
+  EXPECT_EQ(without_solved(initial_conditions_text(again, InitialConditionsFormat::Toml)),
+            without_solved(initial_conditions_text(report, InitialConditionsFormat::Toml)));
   fs::remove_all(file.parent_path());
 }
 

@@ -5,6 +5,7 @@
 
 #include <fstream>
 #include <map>
+#include <vector>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -44,6 +45,21 @@ inline Vector3 column3(const TimeHistory& h, const std::string& base, std::size_
     v[i] = h.columns[static_cast<std::size_t>(k)][row];
   }
   return v;
+}
+
+// Inertial -> body DCM from the recorded J2000 Euler angles of row `row`.
+inline Matrix3 R_BI_at(const Scenario& s, const TimeHistory& h, std::size_t row) {
+  const Vector3 e = column3(h, "eulerAngleWrtEi_rad_", row, "Roll", "Pitch", "Yaw");
+  return dcm_from_euler(s.orbital->output_euler_sequence, EulerAngles{e.x(), e.y(), e.z()});
+}
+
+// Composite Simpson integral of samples f[first..last] (equally spaced by dt,
+// an even number of intervals).
+inline double simpson(const std::vector<double>& f, double dt, std::size_t first, std::size_t last) {
+  EXPECT_EQ((last - first) % 2, 0u);
+  double sum = 0.0;
+  for (std::size_t i = first; i + 2 <= last; i += 2) sum += dt / 3.0 * (f[i] + 4.0 * f[i + 1] + f[i + 2]);
+  return sum;
 }
 
 // A JEOD regression row (ORBITAL_CASES.md §6.1, jeod_SIM_dyncomp_val_states.csv).

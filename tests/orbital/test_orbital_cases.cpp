@@ -39,11 +39,6 @@ void kepler(const Vector3& r0, const Vector3& v0, double mu, double dt, Vector3&
   v = fd * r0 + gd * v0;
 }
 
-Matrix3 R_BI_at(const Scenario& s, const TimeHistory& h, std::size_t row) {
-  const Vector3 e = column3(h, "eulerAngleWrtEi_rad_", row, "Roll", "Pitch", "Yaw");
-  return dcm_from_euler(s.orbital->output_euler_sequence, EulerAngles{e.x(), e.y(), e.z()});
-}
-
 double angle_between(const Matrix3& A, const Matrix3& B) {
   const double c = std::clamp(((A * B.transpose()).trace() - 1.0) / 2.0, -1.0, 1.0);
   return std::acos(c);

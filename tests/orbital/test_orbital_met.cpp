@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <iostream>
 
 #include "core/atmosphere/met.hpp"
@@ -246,21 +248,34 @@ TEST(OrbitalMet, OutsideMetRangePolicy) {
 
 namespace {
 
-// Runs a case with JEOD's GEM-T1 C21/S21 (ORBITAL_CASES.md §1.4, §4.12:
-// -1.7e-10 / 1.19e-9, IERS-adjusted; the NESC table has 0/0) and step h.
-RunResult run_with_jeod_c21(const std::string& id, double step_s) {
+// Runs a case at step h with its field replaced: the coefficients of `file`
+// (the case's own file when empty) with the given GM and reference radius,
+// and, if jeod_c21, JEOD's GEM-T1 C21/S21 (ORBITAL_CASES.md §1.4, §4.12:
+// -1.7e-10 / 1.19e-9, IERS-adjusted; the NESC table has 0/0).
+RunResult run_with_field(const std::string& id, double step_s, std::filesystem::path file, double gm, double r_ref,
+                         bool jeod_c21) {
   const Scenario& s = catalog().find(id);
   const OrbitalDefinition& d = *s.orbital;
   OrbitalModels models = load_orbital_models(d, SIXDOF_TEST_DATA_DIR);
-  GravityCoefficients g = read_gravity_coefficients(std::string(SIXDOF_TEST_DATA_DIR) + "/models/" + d.gravity_field_file,
-                                                    d.gravity_degree, d.gm_m3_s2, d.equatorial_radius_m);
-  g.set(2, 1, -1.70e-10, 1.19e-9);
+  if (file.empty()) file = std::filesystem::path(SIXDOF_TEST_DATA_DIR) / "models" / d.gravity_field_file;
+  GravityCoefficients g = read_gravity_coefficients(file, d.gravity_degree, gm, r_ref);
+  if (jeod_c21) g.set(2, 1, -1.70e-10, 1.19e-9);
   models.harmonics = std::make_shared<const SphericalHarmonicGravity>(g);
   OrbitalFlight flight(d, models);
   LoopSettings loop;
   loop.step_s = step_s;
   return run_flight(flight, s.duration_s, s.record_interval_s, loop, flight.make_history());
 }
+
+// GGM02C (Tapley et al. 2005; GM 3.986004415e14, R 6378136.3 m) truncated to
+// degree 8, in the Table-74 format, if staged in the data directory (it is
+// not part of the NESC set: JEOD's earth_GGM02C.cc or ICGEM's GGM02C.gfc),
+// or where the environment variable SIXDOF_GGM02C_FILE points.
+std::filesystem::path ggm02c_file() {
+  const char* env = std::getenv("SIXDOF_GGM02C_FILE");
+  return env ? std::filesystem::path(env) : std::filesystem::path(SIXDOF_TEST_DATA_DIR) / "models/gravity/GGM02C_deg8.txt";
+}
+constexpr double kGgm02cGm = 3.986004415e14, kGgm02cRadius_m = 6378136.3;
 
 struct EndDiff { double dr, dv, dw, dth; };
 EndDiff end_diff(const Scenario& s, const TimeHistory& h, const JeodRow& j) {
@@ -288,26 +303,25 @@ EndDiff end_diff(const Scenario& s, const TimeHistory& h, const JeodRow& j) {
 //  1e-3 rad/s rotation differ by ~(w h)^4 w t ~ 1e-13 rad; the torque edges
 //  fall on both step grids. 1e-6 rad bounds it with room for the quaternion
 //  renormalisation differences.
-//  3B (GEM-T1 8x8, circular, ISS) and 7A (GEM-T1 4x4 + Sun + Moon, elliptic,
-//  sphere): the field's GM is GEM-T1's 3.98600436e14 in both codes. Known
-//  differences and their 8 h position effect (estimates):
-//   - C21/S21 (JEOD -1.7e-10 / 1.19e-9, NESC table 0/0, §4.12): measured
-//     here by running both: 1.7 m (3B) and 1.4 m (7A);
-//   - JEOD refreshes precession/nutation every 60 s (§1.5): <= 1.2e-10 rad of
-//     frame lag, < 1 cm;
-//   - JEOD's GEM-T1 has 12 digits, the NESC table 8: ~1 mm;
-//   - 7A only, ephemeris ERFA (eraEpv00 / eraMoon98) vs DE405: Moon <~ 10"
-//     (~20 km), 5e-5 of the ~1e-6 m/s2 lunar tide, ~5e-11 m/s2: ~6 cm.
-//  These sum to ~0.1 m once C21/S21 are taken as JEOD's, but the measured
-//  residual is 5.0 m (3B) / 2.2 m (7A) with JEOD's C21/S21 and 6.6 m / 0.76 m
-//  with the NESC table: a difference not explained by the known model
-//  differences. The likeliest cause is the field JEOD's regression run really
-//  used (§1.4 caveat: SIM_dyncomp's S_define can build with GGM02C/GGM05C,
-//  whose low-degree coefficients differ from GEM-T1 at ~1e-9 -> metres over
-//  8 h); it is an open item (docs/orbital.md). The test therefore bounds the
-//  residual at the SIW case-7 inter-simulation criterion, 10 m (§3.1), which
-//  still catches any wrong field degree, frame or GM (3B: a 4x4 instead of
-//  8x8 field or a 1e-9 rad/s frame-rate error gives km / tens of m).
+//  3B (8x8, circular, ISS) and 7A (4x4 + Sun + Moon, elliptic, sphere):
+//  JEOD's regression rows are GGM02C runs, not GEM-T1 (issue 6,
+//  docs/orbital.md "JEOD 3B / 7A"): with GGM02C (its GM 3.986004415e14 -- the
+//  GM all JEOD spherical rows fit, §6.2 -- and R 6378136.3 m) truncated to
+//  8x8 / 4x4 the residual falls from 6.62 / 0.76 m (GEM-T1, the case
+//  definition) to 0.17 / 0.08 m. Every other candidate was run as a variant
+//  and is small: RK4 step (1 -> 0.5 -> 0.25 s) 2e-5 m, JEOD's 60 s P/N
+//  refresh 5e-5 m, TAI-UTC 33 s 7e-5 m, UT1 = UTC 0.36 / 0.18 m (but our GAST
+//  equals JEOD's logged one to 2e-10 rad, EarthOrientation.*), C21/S21 1.7 m;
+//  a pseudo-Earth-fixed field (GAST only, no P/N) 1060 m.
+//  The GEM-T1 comparison therefore measures the GEM-T1 - GGM02C field
+//  difference: bound = that difference's measured effect (6.62 - 0.17 /
+//  0.76 - 0.08 m, GGM02C swapped in) + the GGM02C comparison's bound (0.3 m,
+//  below): 6.8 m (3B), 1.0 m (7A). The GEM-T1 run is deterministic, so
+//  anything in our model that moves it by more than ~0.2 m fails here.
+//  With the GGM02C table staged (ggm02c_file()) the direct comparison runs too:
+//  0.3 m = the measured 0.17 m x 2, of which ERFA vs DE405 (7A: Moon <~ 10"
+//  -> ~6 cm), P/N refresh, step and time-scale digits explain < 0.07 m; the
+//  rest (mostly along-track, equivalent to 3 mm of semi-major axis) is open.
 TEST(OrbitalJeod, MetAndTorqueCaseEndStates) {
   const auto jeod = jeod_rows(28800.0);
   for (const char* id : {"5C", "9B"}) {
@@ -323,20 +337,30 @@ TEST(OrbitalJeod, MetAndTorqueCaseEndStates) {
     EXPECT_LT(e.dw, 1e-9) << case_id;
     EXPECT_LT(e.dth, 1e-6) << case_id;
   }
-  for (const char* id : {"3B", "7A"}) {
-    const std::string case_id = std::string("orbit-0") + id;
+  struct Field { const char* id; double bound_m; };
+  for (const Field& f : {Field{"3B", 6.8}, Field{"7A", 1.0}}) {
+    const std::string case_id = std::string("orbit-0") + f.id;
     const Scenario& s = catalog().find(case_id);
-    const RunResult run = run_with_jeod_c21(case_id, 1.0);
-    ASSERT_TRUE(run.ok) << run.status;
-    const EndDiff e = end_diff(s, run.history, jeod.at(id));
     const RunResult nesc = run_case(case_id, 1.0);
-    const EndDiff n = end_diff(s, nesc.history, jeod.at(id));
-    std::cout << case_id << " vs JEOD at 28800 s (JEOD C21/S21): |dr| " << e.dr << " m, |dv| " << e.dv
-              << " m/s, |dw| " << e.dw << " rad/s, attitude " << e.dth << " rad; with the NESC C21=S21=0: |dr| "
-              << n.dr << " m\n";
-    EXPECT_LT(e.dr, 10.0) << case_id;
-    EXPECT_LT(n.dr, 10.0) << case_id;
-    EXPECT_LT(e.dv, 10.0 * 1.2e-3) << case_id;  // n ~ 1.1e-3 /s
-    EXPECT_LT(e.dth, 1e-6) << case_id;          // torque-free (3B) / isotropic (7A): orbit-independent
+    ASSERT_TRUE(nesc.ok) << nesc.status;
+    const EndDiff n = end_diff(s, nesc.history, jeod.at(f.id));
+    const RunResult c21 = run_with_field(case_id, 1.0, {}, s.orbital->gm_m3_s2, s.orbital->equatorial_radius_m, true);
+    const EndDiff e = end_diff(s, c21.history, jeod.at(f.id));
+    std::cout << case_id << " (GEM-T1, NESC C21=S21=0) vs JEOD at 28800 s: |dr| " << n.dr << " m, |dv| " << n.dv
+              << " m/s, |dw| " << n.dw << " rad/s, attitude " << n.dth << " rad; with JEOD's C21/S21: |dr| " << e.dr
+              << " m\n";
+    EXPECT_LT(n.dr, f.bound_m) << case_id;
+    EXPECT_LT(n.dv, f.bound_m * 1.2e-3) << case_id;  // n ~ 1.1e-3 /s
+    EXPECT_LT(n.dth, 1e-6) << case_id;               // torque-free (3B) / isotropic (7A): orbit-independent
+    if (!std::filesystem::exists(ggm02c_file())) {
+      std::cout << "  (" << ggm02c_file() << " not staged: the GGM02C comparison is not run)\n";
+      continue;
+    }
+    const RunResult ggm = run_with_field(case_id, 1.0, ggm02c_file(), kGgm02cGm, kGgm02cRadius_m, false);
+    ASSERT_TRUE(ggm.ok) << ggm.status;
+    const EndDiff g = end_diff(s, ggm.history, jeod.at(f.id));
+    std::cout << case_id << " (GGM02C) vs JEOD at 28800 s: |dr| " << g.dr << " m, |dv| " << g.dv << " m/s\n";
+    EXPECT_LT(g.dr, 0.3) << case_id;
+    EXPECT_LT(g.dv, 0.3 * 1.2e-3) << case_id;
   }
 }

@@ -251,7 +251,7 @@ TEST(OrbitalThirdBody, ErfaSunMoonMatchAlmanac) {
 // Battin's form at every record, and the orbital energy budget closes:
 //   4:  d/dt (1/2 v^2 - GM/r) = a_3b . v
 //   7B: d/dt C = a_3b . (v - w0 x r) + (w - w0) . (r x g)   (C as for 3A)
-// integrated independently (Simpson on 20 s records: the integrand's highest
+// integrated independently over 2 h (Simpson on 20 s records: the integrand's highest
 // significant frequency ~2n gives (2 n h)^4 / 180 ~ 2e-8 relative; reported).
 // Bound: RK4's energy error at 1 s (< 1e-12 relative over 8 h measured on
 // two-body runs), 1e-11 |E| plus the Simpson estimate |S_h - S_2h| / 15 x 10.
@@ -263,9 +263,9 @@ TEST(OrbitalThirdBody, EnergyBudgetMatchesIntegratedThirdBodyPower) {
     const Scenario& s = catalog().find(id);
     const OrbitalDefinition& d = *s.orbital;
     ASSERT_TRUE(d.sun_gravity && d.moon_gravity) << id;
-    // 4 h (2.6 orbits) instead of 8: the budget holds over any span, and the
+    // 2 h (1.3 orbits) instead of 8: the budget holds over any span, and the
     // two ERFA series at every derivative call dominate the test time.
-    const RunResult run = run_span(id, 1.0, 14400.0, 20.0);
+    const RunResult run = run_span(id, 1.0, 7200.0, 20.0);
     ASSERT_TRUE(run.ok) << run.status;
     const TimeHistory& h = run.history;
     const OrbitalModels models = load_orbital_models(d, SIXDOF_TEST_DATA_DIR);
@@ -297,12 +297,12 @@ TEST(OrbitalThirdBody, EnergyBudgetMatchesIntegratedThirdBodyPower) {
     double max_P = 0.0;
     for (double p : P) max_P = std::max(max_P, std::abs(p));
     std::cout << id << ": max |a_3b| " << max_a << " m/s2, recorded vs Battin max " << max_a_err
-              << " m/s2; 4 h energy change " << dC << " J/kg, integrated third-body power " << W << " (residual "
+              << " m/s2; 2 h energy change " << dC << " J/kg, integrated third-body power " << W << " (residual "
               << dC - W << ", Simpson estimate " << simpson_err << ", max |P| " << max_P << " W/kg)\n";
     // Subtracting two recorded components of ~8.7 m/s2 leaves ~4 ulp (8e-15 m/s2) per axis.
     EXPECT_LT(max_a_err, 8.0 * std::numeric_limits<double>::epsilon() * 9.0 * std::sqrt(3.0)) << id;
     EXPECT_LT(std::abs(dC - W), 1e-11 * std::abs(C[0]) + 10.0 * simpson_err) << id;
-    EXPECT_GT(max_P * 14400.0, 1e3 * (1e-11 * std::abs(C[0]))) << id;  // the budget is not trivially small
+    EXPECT_GT(max_P * 7200.0, 1e3 * (1e-11 * std::abs(C[0]))) << id;  // the budget is not trivially small
   }
 }
 
@@ -333,8 +333,9 @@ TEST(OrbitalCase09D, PulseImpulseAndWorkBalance) {
   EXPECT_EQ(max_dw, 0.0);
   EXPECT_EQ(max_dR, 0.0);
 
-  const Matrix3 J = load_orbital_models(d, SIXDOF_TEST_DATA_DIR).mass.inertia_B_kg_m2;
-  const double m = load_orbital_models(d, SIXDOF_TEST_DATA_DIR).mass.mass_kg;
+  const MassProperties mass = load_orbital_models(d, SIXDOF_TEST_DATA_DIR).mass;
+  const Matrix3 J = mass.inertia_B_kg_m2;
+  const double m = mass.mass_kg;
   Vector3 tau_B = Vector3::Zero(), F_B = Vector3::Zero();
   for (const BodyPulse& p : d.pulses) (p.kind == BodyPulse::Kind::Torque ? tau_B : F_B) = p.vector_B;
   ASSERT_GT(tau_B.norm(), 0.0);

@@ -345,6 +345,7 @@ TEST(OrbitalJeod, MetAndTorqueCaseEndStates) {
     ASSERT_TRUE(nesc.ok) << nesc.status;
     const EndDiff n = end_diff(s, nesc.history, jeod.at(f.id));
     const RunResult c21 = run_with_field(case_id, 1.0, {}, s.orbital->gm_m3_s2, s.orbital->equatorial_radius_m, true);
+    ASSERT_TRUE(c21.ok) << c21.status;
     const EndDiff e = end_diff(s, c21.history, jeod.at(f.id));
     std::cout << case_id << " (GEM-T1, NESC C21=S21=0) vs JEOD at 28800 s: |dr| " << n.dr << " m, |dv| " << n.dv
               << " m/s, |dw| " << n.dw << " rad/s, attitude " << n.dth << " rad; with JEOD's C21/S21: |dr| " << e.dr

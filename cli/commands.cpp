@@ -40,6 +40,7 @@ RunSettings run_settings(const CommonOptions& opt) {
   }
   s.atmosphere = sweeps::parse_atmosphere_form(opt.atmosphere);
   s.stop_outside_tables = opt.stop_outside_tables;
+  sweeps::apply_control_law_timing(opt.control_law, s);
   s.gravity_direction = sweeps::parse_gravity_direction(opt.gravity_direction);
   s.trim_definition = trim_definition_from_name(opt.trim_definition);
   s.rocket.inertia_rate = inertia_rate_term_from_name(opt.inertia_rate_term);

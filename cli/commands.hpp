@@ -25,6 +25,7 @@ struct CommonOptions {
   std::string trim_definition = "hold-local-level";
   std::string inertia_rate_term = "omitted";
   bool stop_outside_tables = false;  // RunSettings::stop_outside_tables
+  std::string control_law = "step";  // --control-law: step | continuous | <frame s>
   bool quiet = false;
 };
 

@@ -20,7 +20,8 @@ int main(int argc, char** argv) {
     sub->add_option("--step", opt.step_s, "integration step [s] (initial step for dp54 and rkf78); default: the case's own (5 ms atmospheric, 1 s orbital)");
     sub->add_option("--atmosphere", opt.atmosphere,
                     "equations | table-<step>m (e.g. table-1000m) | table-1000m-500m | table:<metres,...>;\n"
-                    "  suffix +vacuum-above-86km or +isothermal-above-86km for the air above 86 km (case 17)")
+                    "  suffix +english-sea-level for the rounded English sea-level constants (SIM 05, F-16 cases),\n"
+                    "  then +vacuum-above-86km or +isothermal-above-86km for the air above 86 km (case 17)")
         ->capture_default_str();
     sub->add_option("--gravity-direction", opt.gravity_direction, "full | geocentric")->capture_default_str();
     sub->add_option("--trim-definition", opt.trim_definition,
@@ -28,6 +29,10 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     sub->add_option("--inertia-rate-term", opt.inertia_rate_term,
                     "case 17: the k J-dot omega term of Euler's equation with varying inertia: omitted | half | full")
+        ->capture_default_str();
+    sub->add_option("--control-law", opt.control_law,
+                    "aircraft control law: step (sampled at every integration step, held through its stages) |\n"
+                    "  continuous (in every derivative evaluation) | <frame s> (sampled every so many s)")
         ->capture_default_str();
     sub->add_flag("--stop-outside-tables", opt.stop_outside_tables,
                   "fail a case when a DAVE-ML table input leaves its breakpoints (default: hold the end value)");

@@ -66,6 +66,15 @@ std::vector<Choice> candidate_choices(const Scenario& scenario, const RunSetting
     c.push_back(atmosphere_choice("table-2000m", "atmosphere table, 2000 m breakpoints"));
     c.push_back(atmosphere_choice(first_1000m_then_500m_form(), "atmosphere table, 1000 m then 500 m breakpoints"));
     c.push_back(atmosphere_choice("table-1000m-500m", "atmosphere table, 1000 m breakpoints to 11 km then 500 m"));
+    // Its own factor, applied on top of any table: the rounded English
+    // sea-level constants (SIM 05's atmosphere in the F-16 cases).
+    if (baseline.atmosphere.sea_level() == SeaLevelSet::Standard)
+      c.push_back({"atmosphere constants", "--atmosphere <form>+english-sea-level",
+                   "English sea-level constants (2116.22 lbf/ft2, 0.0023769 slug/ft3, 32.17405 ft/s2)",
+                   [](Scenario&, RunSettings& s) {
+                     s.atmosphere = s.atmosphere.with_sea_level(SeaLevelSet::EnglishHandbook);
+                     return true;
+                   }});
   }
   if (scenario.rocket) {
     // Case 17 (docs/case17.md): what sits above 86 km, on top of any atmosphere
@@ -150,6 +159,32 @@ std::vector<Choice> candidate_choices(const Scenario& scenario, const RunSetting
     c.push_back({"integrator", key.str(), words.str(), [sc](Scenario&, RunSettings& s) {
                    s.integrator = sc.kind;
                    s.step_s = sc.step_s;
+                   return true;
+                 }});
+  }
+  if (scenario.aircraft && !is_adaptive(baseline.integrator)) {
+    // Control-law timing (docs/results.md, F-16 cases): sampled once per
+    // integration step (the default), evaluated continuously, or sampled
+    // every 2 steps (a control frame of twice the step).
+    if (!baseline.control_law_continuous)
+      c.push_back({"control law", "--control-law continuous", "control law evaluated continuously (in every stage)",
+                   [](Scenario&, RunSettings& s) {
+                     s.control_law_continuous = true;
+                     s.control_frame_s = 0.0;
+                     return true;
+                   }});
+    const double frame_s = 2.0 * baseline.step_s;
+    std::ostringstream words, key;
+    words << "control law sampled every " << ms(frame_s);
+    key << "--control-law " << frame_s;
+    c.push_back({"control law", key.str(), words.str(), [frame_s](Scenario&, RunSettings& s) {
+                   // Applied after the integrator choice: a whole number of its steps, a single-step scheme.
+                   const double steps = frame_s / s.step_s;
+                   const bool single_step = s.integrator == IntegratorKind::Euler || s.integrator == IntegratorKind::Rk2Heun ||
+                                            s.integrator == IntegratorKind::Rk3 || s.integrator == IntegratorKind::Rk4;
+                   if (!single_step || steps < 1.0 - 1e-9 || std::abs(steps - std::round(steps)) > 1e-9) return false;
+                   s.control_law_continuous = false;
+                   s.control_frame_s = frame_s;
                    return true;
                  }});
   }

@@ -1,6 +1,7 @@
 #include "sweeps/variant_options.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -15,6 +16,11 @@ Atmosphere parse_atmosphere_form(const std::string& text) {
     if (text.size() > sfx.size() && text.compare(text.size() - sfx.size(), sfx.size(), sfx) == 0)
       return parse_atmosphere_form(text.substr(0, text.size() - sfx.size())).with_above_86km(above);
   }
+  // The rounded English sea-level constants (us1976::english_sea_level_constants;
+  // SIM 05's atmosphere in the F-16 cases, docs/results.md).
+  const std::string english = "+english-sea-level";
+  if (text.size() > english.size() && text.compare(text.size() - english.size(), english.size(), english) == 0)
+    return parse_atmosphere_form(text.substr(0, text.size() - english.size())).with_sea_level(SeaLevelSet::EnglishHandbook);
   if (text == "equations") return Atmosphere::equations();
   if (text == "table-1000m-500m") {
     // sixdof's definition (docs/batch.md): 1000 m to the tropopause, 500 m above.
@@ -47,7 +53,7 @@ Atmosphere parse_atmosphere_form(const std::string& text) {
     const auto [ptr, ec] = std::from_chars(num.data(), num.data() + num.size(), step_m);
     if (ec == std::errc() && ptr == num.data() + num.size() && step_m > 0.0) return Atmosphere::table_uniform(step_m);
   }
-  throw std::invalid_argument("atmosphere form '" + text + "': expected 'equations', 'table-<step>m' (e.g. table-1000m), 'table-1000m-500m' or 'table:<metres,...>', optionally followed by '+vacuum-above-86km' or '+isothermal-above-86km'");
+  throw std::invalid_argument("atmosphere form '" + text + "': expected 'equations', 'table-<step>m' (e.g. table-1000m), 'table-1000m-500m' or 'table:<metres,...>', optionally followed by '+english-sea-level' and/or '+vacuum-above-86km' or '+isothermal-above-86km'");
 }
 
 GravityDirection parse_gravity_direction(const std::string& text) {
@@ -60,6 +66,28 @@ std::string gravity_direction_name(GravityDirection d) {
   return d == GravityDirection::FullVector ? "full" : "geocentric";
 }
 
+void apply_control_law_timing(const std::string& text, RunSettings& s) {
+  if (text == "step" || text == "continuous") {
+    s.control_law_continuous = text == "continuous";
+    s.control_frame_s = 0.0;
+    return;
+  }
+  double frame_s = 0.0;
+  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), frame_s);
+  if (text.empty() || ec != std::errc() || ptr != text.data() + text.size() || !(frame_s > 0.0) || !std::isfinite(frame_s))
+    throw std::invalid_argument("control law '" + text + "': expected 'step', 'continuous' or a positive frame in seconds");
+  s.control_law_continuous = false;
+  s.control_frame_s = frame_s;
+}
+
+std::string control_law_timing_name(const RunSettings& s) {
+  if (s.control_law_continuous) return "continuous";
+  if (s.control_frame_s == 0.0) return "step";
+  std::ostringstream o;
+  o << s.control_frame_s;
+  return o.str();
+}
+
 std::string describe(const RunSettings& s) {
   std::ostringstream o;
   o << integrator_name(s.integrator);
@@ -70,6 +98,8 @@ std::string describe(const RunSettings& s) {
   else
     o << ", step " << s.step_s << " s";
   o << ", " << s.atmosphere.description() << ", gravity " << gravity_direction_name(s.gravity_direction);
+  if (s.control_law_continuous) o << ", control law continuous";
+  else if (s.control_frame_s > 0.0) o << ", control frame " << s.control_frame_s << " s";
   if (s.rocket.inertia_rate != InertiaRateTerm::Omitted)
     o << ", inertia-rate term " << inertia_rate_term_name(s.rocket.inertia_rate);
   return o.str();

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/math/units.hpp"
+
 namespace sixdof {
 namespace us1976 {
 namespace {
@@ -22,39 +24,63 @@ constexpr std::array<Layer, 7> kLayers{{{0.0, -0.0065},
                                         {47000.0, 0.0},
                                         {51000.0, -0.0028},
                                         {71000.0, -0.0020}}};
-constexpr double kT0_K = 288.15;
-constexpr double kP0_Pa = 101325.0;
-constexpr double kGMR = kG0_m_s2 * kM0_kg_kmol / kRstar_J_kmolK;  // K/m'
 
-struct Base {
-  double T_K;
-  double p_Pa;
-};
-
-double layer_pressure(const Layer& L, const Base& b, double H) {
+double layer_pressure(const Layer& L, double T_base_K, double p_base_Pa, double gmr_K_m, double H) {
   const double dH = H - L.h_base_m;
-  if (L.lapse_K_m == 0.0) return b.p_Pa * std::exp(-kGMR * dH / b.T_K);  // eq. 33b
-  return b.p_Pa * std::pow(b.T_K / (b.T_K + L.lapse_K_m * dH), kGMR / L.lapse_K_m);  // eq. 33a
+  if (L.lapse_K_m == 0.0) return p_base_Pa * std::exp(-gmr_K_m * dH / T_base_K);  // eq. 33b
+  return p_base_Pa * std::pow(T_base_K / (T_base_K + L.lapse_K_m * dH), gmr_K_m / L.lapse_K_m);  // eq. 33a
 }
 
-// Base temperature and pressure of every layer, from T0 and P0 by the equations
-// themselves (so the model is continuous at the layer boundaries).
-std::array<Base, 7> make_bases() {
-  std::array<Base, 7> b{};
-  b[0] = {kT0_K, kP0_Pa};
-  for (std::size_t i = 1; i < kLayers.size(); ++i) {
-    const Layer& L = kLayers[i - 1];
-    const double H = kLayers[i].h_base_m;
-    b[i].T_K = b[i - 1].T_K + L.lapse_K_m * (H - L.h_base_m);
-    b[i].p_Pa = layer_pressure(L, b[i - 1], H);
-  }
-  return b;
-}
-const std::array<Base, 7> kBases = make_bases();
+double gmr_K_m(const SeaLevelConstants& c) { return c.g0_m_s2 * c.M0_kg_kmol / c.Rstar_J_kmolK; }
+
+const LayerBases kStandardBases = make_layer_bases(kStandardConstants);
 
 }  // namespace
 
 double geopotential_from_geometric_m(double z_m) { return kR0_m * z_m / (kR0_m + z_m); }  // eq. 18
+
+SeaLevelConstants english_sea_level_constants() {
+  using namespace units;
+  constexpr double p0_lbf_ft2 = 2116.22, rho0_slug_ft3 = 0.0023769, T0_R = 518.67, g0_ft_s2 = 32.17405;
+  constexpr double R_ft2_s2R = p0_lbf_ft2 / (rho0_slug_ft3 * T0_R);
+  // M0 kept, R* = R M0: rho = p M0 / (R* T) is then p / (R T).
+  const double R_J_kgK = R_ft2_s2R * kFtToM * kFtToM * kRankinePerKelvin;
+  return {T0_R / kRankinePerKelvin, p0_lbf_ft2 * kLbfPerFt2ToPa, R_J_kgK * kM0_kg_kmol, kM0_kg_kmol, g0_ft_s2 * kFtToM};
+}
+
+LayerBases make_layer_bases(const SeaLevelConstants& c) {
+  LayerBases b{};
+  b.c = c;
+  b.T_K[0] = c.T0_K;
+  b.p_Pa[0] = c.p0_Pa;
+  const double gmr = gmr_K_m(c);
+  for (std::size_t i = 1; i < kLayers.size(); ++i) {
+    const Layer& L = kLayers[i - 1];
+    const double H = kLayers[i].h_base_m;
+    b.T_K[i] = b.T_K[i - 1] + L.lapse_K_m * (H - L.h_base_m);
+    b.p_Pa[i] = layer_pressure(L, b.T_K[i - 1], b.p_Pa[i - 1], gmr, H);
+  }
+  return b;
+}
+
+AtmosphereState lower_equations(double z_m, const LayerBases& b) {
+  if (!(z_m >= kMinAltitude_m && z_m <= kLowerTopAltitude_m)) {
+    std::ostringstream m;
+    m << "altitude " << z_m << " m is outside the US 1976 hydrostatic range [" << kMinAltitude_m << ", "
+      << kLowerTopAltitude_m << "] m";
+    throw AtmosphereRangeError(m.str());
+  }
+  const SeaLevelConstants& c = b.c;
+  const double H = geopotential_from_geometric_m(z_m);
+  std::size_t i = kLayers.size() - 1;
+  while (i > 0 && H < kLayers[i].h_base_m) --i;
+  const Layer& L = kLayers[i];
+  const double T = b.T_K[i] + L.lapse_K_m * (H - L.h_base_m);  // eq. 23
+  const double p = layer_pressure(L, b.T_K[i], b.p_Pa[i], gmr_K_m(c), H);
+  const double rho = p * c.M0_kg_kmol / (c.Rstar_J_kmolK * T);          // eq. 42
+  const double a = std::sqrt(kGamma * c.Rstar_J_kmolK * T / c.M0_kg_kmol);  // eq. 50
+  return {T, p, rho, a};
+}
 
 AtmosphereState equations(double z_m) {
   if (!(z_m >= kMinAltitude_m && z_m <= kMaxAltitude_m)) {
@@ -64,15 +90,7 @@ AtmosphereState equations(double z_m) {
     throw AtmosphereRangeError(m.str());
   }
   if (z_m > kLowerTopAltitude_m) return upper_equations(z_m);
-  const double H = geopotential_from_geometric_m(z_m);
-  std::size_t i = kLayers.size() - 1;
-  while (i > 0 && H < kLayers[i].h_base_m) --i;
-  const Layer& L = kLayers[i];
-  const double T = kBases[i].T_K + L.lapse_K_m * (H - L.h_base_m);  // eq. 23
-  const double p = layer_pressure(L, kBases[i], H);
-  const double rho = p * kM0_kg_kmol / (kRstar_J_kmolK * T);          // eq. 42
-  const double a = std::sqrt(kGamma * kRstar_J_kmolK * T / kM0_kg_kmol);  // eq. 50
-  return {T, p, rho, a};
+  return lower_equations(z_m, kStandardBases);
 }
 
 }  // namespace us1976
@@ -87,9 +105,29 @@ Atmosphere Atmosphere::table(std::vector<double> breakpoints_m) {
   Atmosphere atm;
   atm.form_ = Form::Table;
   atm.z_m_ = std::move(breakpoints_m);
-  atm.states_.reserve(atm.z_m_.size());
-  for (double z : atm.z_m_) atm.states_.push_back(us1976::equations(z));
+  atm.fill_table();
   return atm;
+}
+
+void Atmosphere::fill_table() {
+  states_.clear();
+  states_.reserve(z_m_.size());
+  for (double z : z_m_) states_.push_back(exact(z));
+}
+
+AtmosphereState Atmosphere::exact(double h_m) const {
+  if (sea_level_ == SeaLevelSet::Standard || h_m > us1976::kLowerTopAltitude_m || h_m < us1976::kMinAltitude_m)
+    return us1976::equations(h_m);
+  return us1976::lower_equations(h_m, bases_);
+}
+
+Atmosphere Atmosphere::with_sea_level(SeaLevelSet set) const {
+  Atmosphere a = *this;
+  a.sea_level_ = set;
+  a.bases_ = us1976::make_layer_bases(set == SeaLevelSet::Standard ? us1976::kStandardConstants
+                                                                   : us1976::english_sea_level_constants());
+  if (a.form_ == Form::Table) a.fill_table();
+  return a;
 }
 
 Atmosphere Atmosphere::table_uniform(double step_m) {
@@ -118,7 +156,7 @@ AtmosphereState Atmosphere::at(double h_m) const {
     const double f = std::exp(-kGMR * dH / top.temperature_K);
     return {top.temperature_K, top.pressure_Pa * f, top.density_kg_m3 * f, top.speed_of_sound_m_s};
   }
-  if (form_ == Form::Equations) return us1976::equations(h_m);
+  if (form_ == Form::Equations) return exact(h_m);
   return tabulated(h_m);
 }
 
@@ -146,6 +184,8 @@ std::string Atmosphere::description() const {
   else s << "US 1976 table, " << z_m_.size() << " breakpoints " << z_m_.front() << ".." << z_m_.back() << " m";
   if (above_ == Above86km::Vacuum) s << ", vacuum above 86 km";
   if (above_ == Above86km::Isothermal) s << ", isothermal above 86 km";
+  if (sea_level_ == SeaLevelSet::EnglishHandbook)
+    s << ", English sea-level constants (2116.22 lbf/ft2, 0.0023769 slug/ft3, 518.67 R, 32.17405 ft/s2)";
   return s.str();
 }
 

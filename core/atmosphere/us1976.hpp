@@ -45,6 +45,38 @@ inline constexpr double kMinAltitude_m = -5000.0;
 inline constexpr double kLowerTopAltitude_m = 86000.0;  // top of the hydrostatic (mixed) part
 inline constexpr double kMaxAltitude_m = 1000000.0;
 double geopotential_from_geometric_m(double z_m);
+
+// The constants of the hydrostatic part (0..86 km) that a tool may round: the
+// sea-level temperature and pressure, the gas constant (as R* and M0, so that
+// the standard's set keeps the standard's arithmetic bit for bit) and g0. The
+// layers' lapse rates and base heights are the standard's in every set.
+struct SeaLevelConstants {
+  double T0_K;
+  double p0_Pa;
+  double Rstar_J_kmolK;
+  double M0_kg_kmol;
+  double g0_m_s2;
+};
+inline constexpr SeaLevelConstants kStandardConstants{288.15, 101325.0, kRstar_J_kmolK, kM0_kg_kmol, kG0_m_s2};
+// English sea-level values as handbooks print them: p0 = 2116.22 lbf/ft^2,
+// rho0 = 0.0023769 slug/ft^3, T0 = 518.67 R, g0 = 32.17405 ft/s^2, with the gas
+// constant implied by them, R = p0 / (rho0 T0) = 1716.5591567 ft^2/(s^2 R)
+// (standard: 1716.5630846, -2.29e-6 relative). SIM 05 of the NESC F-16 cases
+// computed its atmosphere from exactly these (docs/results.md, "F-16 cases").
+SeaLevelConstants english_sea_level_constants();
+
+// Base temperature and pressure of the seven layers up to 84.852 km' for one
+// constant set (from T0, p0 by the equations themselves: continuous bases).
+struct LayerBases {
+  SeaLevelConstants c;
+  double T_K[7];
+  double p_Pa[7];
+};
+LayerBases make_layer_bases(const SeaLevelConstants& c);
+// The hydrostatic equations with the given bases, -5 km <= z <= 86 km
+// (AtmosphereRangeError outside).
+AtmosphereState lower_equations(double z_m, const LayerBases& bases);
+
 // The standard's equations at geometric altitude z.
 AtmosphereState equations(double z_m);
 // The part above 86 km alone, for 86 km < z <= 1000 km (equations() calls it).
@@ -66,6 +98,12 @@ UpperComposition upper_composition(double z_m);
 // frozen at their 86 km values). A sweep variant; not used by cases 1-16.
 enum class Above86km { Standard, Vacuum, Isothermal };
 
+// Which sea-level constants the hydrostatic part (up to 86 km) uses: the
+// standard's, or the rounded English handbook set (us1976::english_sea_level_constants).
+// Above 86 km the standard's model is used in both (the difference at 86 km is
+// the constants' ~1e-6 relative, far below what any case there resolves).
+enum class SeaLevelSet { Standard, EnglishHandbook };
+
 class Atmosphere {
  public:
   enum class Form { Equations, Table };
@@ -77,16 +115,23 @@ class Atmosphere {
   static Atmosphere table_uniform(double step_m);
   // The same model with another treatment of the region above 86 km.
   Atmosphere with_above_86km(Above86km above) const;
+  // The same model (form, breakpoints) with another sea-level constant set.
+  Atmosphere with_sea_level(SeaLevelSet set) const;
 
   AtmosphereState at(double h_geometric_m) const;
   Form form() const { return form_; }
   Above86km above_86km() const { return above_; }
+  SeaLevelSet sea_level() const { return sea_level_; }
   std::string description() const;
 
  private:
   AtmosphereState tabulated(double h_m) const;
+  AtmosphereState exact(double h_m) const;  // the equations with this model's constants
+  void fill_table();
   Form form_ = Form::Equations;
   Above86km above_ = Above86km::Standard;
+  SeaLevelSet sea_level_ = SeaLevelSet::Standard;
+  us1976::LayerBases bases_ = us1976::make_layer_bases(us1976::kStandardConstants);
   std::vector<double> z_m_;
   std::vector<AtmosphereState> states_;
 };

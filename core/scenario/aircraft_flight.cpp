@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <sstream>
 #include <string>
 
 #include "core/math/units.hpp"
@@ -32,6 +33,22 @@ AircraftFlight::AircraftFlight(const Scenario& scenario, const AircraftModel& mo
       model_(model),
       atmosphere_(settings.atmosphere),
       ws_(model.make_workspace()) {
+  const bool single_step = settings.integrator == IntegratorKind::Euler ||
+                           settings.integrator == IntegratorKind::Rk2Heun ||
+                           settings.integrator == IntegratorKind::Rk3 || settings.integrator == IntegratorKind::Rk4;
+  if (settings.control_frame_s != 0.0) {
+    const double steps = settings.control_frame_s / settings.step_s;
+    if (settings.control_law_continuous || !single_step || !(settings.control_frame_s > 0.0) ||
+        !std::isfinite(settings.control_frame_s) || steps < 1.0 - 1e-9 || std::abs(steps - std::round(steps)) > 1e-9 * steps) {
+      std::ostringstream m;
+      m << "control frame " << settings.control_frame_s << " s: needs a sampled control law, a fixed-step single-step "
+        << "integrator (euler, rk2, rk3, rk4) and a whole number of integration steps (" << settings.step_s << " s)";
+      throw std::invalid_argument(m.str());
+    }
+    control_frame_s_ = settings.control_frame_s;
+  } else if (!settings.control_law_continuous && single_step) {
+    control_frame_s_ = settings.step_s;
+  }
   gravity_.model = scenario.gravitation;
   gravity_.direction = settings.gravity_direction;
   // Equivalent airspeed is referred to the sea-level density of the atmosphere in use.
@@ -83,7 +100,8 @@ AircraftFlight::AircraftFlight(const Scenario& scenario, const AircraftModel& mo
   std::stable_sort(edges_.begin(), edges_.end(), [](const Edge& x, const Edge& y) { return x.t_s < y.t_s; });
 }
 
-void AircraftFlight::derive(double t, const State13& x, const ControlInputs& in, State13& xdot, Observation& o) {
+void AircraftFlight::derive(double t, const State13& x, const ControlInputs& in, State13& xdot, Observation& o,
+                            const ControlOutputs* held) {
   observe_environment(scenario_.earth, gravity_, atmosphere_, scenario_.wind, t, x, o);
   AircraftFeedback fb;
   fb.air = o.air;
@@ -96,7 +114,8 @@ void AircraftFlight::derive(double t, const State13& x, const ControlInputs& in,
   // unaugmented trim (its SAS sees no pitch rate of the inertial -0.0039 deg/s)
   // while w_NB (rate w.r.t. local level) breaks the turning flight of case 15.
   fb.w_sas_B = o.air.w_air_B_rad_s;
-  const AircraftLoads loads = model_.loads(in, fb, ws_);
+  last_control_ = held ? *held : model_.control(in, fb, ws_);
+  const AircraftLoads loads = model_.loads(last_control_, fb, ws_);
   const MassProperties& mp = model_.mass();
   const Vector3& r = mp.r_MrcToCm_B_m;
   o.aero_Mrc.force_B_N = loads.aero_force_B_N;
@@ -218,7 +237,20 @@ ControlInputs AircraftFlight::inputs_at(double t, const State13& x) const {
 
 void AircraftFlight::operator()(double t, const State13& x, State13& dxdt) {
   Observation o;
-  derive(t, x, inputs_at(t, x), dxdt, o);
+  derive(t, x, inputs_at(t, x), dxdt, o, control_frame_s_ > 0.0 ? &held_ : nullptr);
+}
+
+void AircraftFlight::begin_step(double t, const State13& x) {
+  // Sample at every multiple k P of the frame (to 1e-9 P: the step times are
+  // sums of the step, exact to a few ulps); the first step at t = 0 samples.
+  // The events (command steps) come before the step that starts at their time,
+  // so the sample at t sees them.
+  if (!(control_frame_s_ > 0.0) || t < next_sample_s_ - 1e-9 * control_frame_s_) return;
+  Observation o;
+  State13 xdot;
+  derive(t, x, inputs_at(t, x), xdot, o);
+  held_ = last_control_;
+  next_sample_s_ = (std::floor(t / control_frame_s_ + 1e-9) + 1.0) * control_frame_s_;
 }
 
 Observation AircraftFlight::observe(double t, const State13& x) {

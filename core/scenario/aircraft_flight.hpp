@@ -57,6 +57,8 @@ class AircraftFlight {
   const AircraftTrim& trim() const { return trim_; }
   State13 initial_state() const { return trim_.state; }
   void operator()(double t, const State13& x, State13& dxdt);
+  // Samples the control law at the start of a control frame (RunSettings::control_frame_s).
+  void begin_step(double t, const State13& x);
   void project(State13& x) const { normalize_attitude(x); }
   double next_event_after(double t) const;
   void apply_event(double t, State13& x);
@@ -74,7 +76,9 @@ class AircraftFlight {
   // The control-law inputs at (t, x): the commands, and the cross-track
   // distance once a lateral course offset is active.
   ControlInputs inputs_at(double t, const State13& x) const;
-  void derive(double t, const State13& x, const ControlInputs& in, State13& xdot, Observation& o);
+  // held: control outputs to use instead of evaluating the control law.
+  void derive(double t, const State13& x, const ControlInputs& in, State13& xdot, Observation& o,
+              const ControlOutputs* held = nullptr);
   void solve_trim(TrimDefinition definition);
   void use_given_trim(const GivenInitialState& given, TrimDefinition definition);
   void describe_trim(const ControlInputs& in, const Observation& o);
@@ -96,6 +100,11 @@ class AircraftFlight {
   bool track_active_ = false;
   Vector3 track_ref_E_ = Vector3::Zero(), right_E_ = Vector3::Zero();
   double track_offset_m_ = 0.0;
+  // Sampled control law: frame (0 = continuous), next sample time, held outputs.
+  double control_frame_s_ = 0.0;
+  double next_sample_s_ = 0.0;
+  ControlOutputs held_;
+  ControlOutputs last_control_;  // of the last derive
 };
 
 // Loads the models from <data>/models/, trims and integrates the case.

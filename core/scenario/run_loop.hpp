@@ -11,6 +11,8 @@
 //   double next_event_after(double t);   // first discontinuity time > t, or +infinity
 //   void apply_event(double t, State& x);   // discrete change at an event time (may do nothing)
 //   void record(TimeHistory& h, double t, const State& x);
+// and optionally
+//   void begin_step(double t, const State& x);  // before each fixed step (sampled control laws)
 #pragma once
 #include <cmath>
 #include <algorithm>
@@ -82,6 +84,7 @@ void fixed_advance(Stepper& st, Flight& f, double& t, typename Flight::State& x,
   const long n = static_cast<long>(std::floor((t_end - t) / h * (1.0 + 1e-12)));
   const double t0 = t;
   for (long k = 0; k < n; ++k) {
+    if constexpr (requires { f.begin_step(t0, x); }) f.begin_step(t0 + k * h, x);
     st.step(f, t0 + k * h, x, h);
     f.project(x);
     on_step(t0 + (k + 1) * h, x);
@@ -89,6 +92,7 @@ void fixed_advance(Stepper& st, Flight& f, double& t, typename Flight::State& x,
   t = t0 + n * h;
   const double rest = t_end - t;
   if (rest > 1e-12 * h) {
+    if constexpr (requires { f.begin_step(t, x); }) f.begin_step(t, x);
     st.step(f, t, x, rest);
     f.project(x);
     on_step(t_end, x);

@@ -39,6 +39,17 @@ struct RunSettings : LoopSettings {
   // rule, the NESC tools did it, and the NESC cases rely on it (the F-16
   // trim iterates beyond Mach 1, case 17 lifts off at alpha -35 deg).
   bool stop_outside_tables = false;
+  // Aircraft control law timing (docs/results.md, "F-16 cases"). Default:
+  // sampled once per control frame, at the frame's start, and its outputs
+  // (surfaces, power lever) held through the integrator's stages, the frame
+  // being the integration step (control_frame_s = 0) or a whole number of
+  // steps. control_law_continuous: evaluated in every derivative evaluation,
+  // as a static map of the state. Sampling needs a single-step fixed-step
+  // integrator (Euler, RK2, RK3, RK4); with ABM4, DP54 and RKF78 the default
+  // falls back to continuous (their derivative history and error estimate
+  // assume a smooth right-hand side) and an explicit frame is an error.
+  bool control_law_continuous = false;
+  double control_frame_s = 0.0;
 };
 
 struct Vehicle {

@@ -110,8 +110,10 @@ AircraftModel::Workspace AircraftModel::make_workspace() const {
 }
 
 AircraftLoads AircraftModel::loads(const ControlInputs& in, const AircraftFeedback& fb, Workspace& w) const {
-  AircraftLoads out;
-  // Control law.
+  return loads(control(in, fb, w), fb, w);
+}
+
+ControlOutputs AircraftModel::control(const ControlInputs& in, const AircraftFeedback& fb, Workspace& w) const {
   std::span<double> c(w.control);
   put(c, c_throttle_, in.pilot_throttle_frac);
   put(c, c_long_, in.pilot_long_frac);
@@ -139,10 +141,20 @@ AircraftLoads AircraftModel::loads(const ControlInputs& in, const AircraftFeedba
   put(c, c_q_, fb.w_sas_B.y());
   put(c, c_r_, fb.w_sas_B.z());
   control_.evaluate(c);
-  out.elevator_rad = get(c, c_el_);
-  out.aileron_rad = get(c, c_ail_);
-  out.rudder_rad = get(c, c_rdr_);
-  out.power_lever_frac = get(c, c_pla_);
+  ControlOutputs u;
+  u.elevator_rad = get(c, c_el_);
+  u.aileron_rad = get(c, c_ail_);
+  u.rudder_rad = get(c, c_rdr_);
+  u.power_lever_frac = get(c, c_pla_);
+  return u;
+}
+
+AircraftLoads AircraftModel::loads(const ControlOutputs& u, const AircraftFeedback& fb, Workspace& w) const {
+  AircraftLoads out;
+  out.elevator_rad = u.elevator_rad;
+  out.aileron_rad = u.aileron_rad;
+  out.rudder_rad = u.rudder_rad;
+  out.power_lever_frac = u.power_lever_frac;
 
   // Aerodynamics (rates relative to the air mass).
   std::span<double> a(w.aero);

@@ -70,6 +70,12 @@ struct AircraftLoads {
   double power_lever_frac = 0.0;  // 0..1 (0.5 = MIL)
 };
 
+// The control law's outputs (what the aero and propulsion models take from it).
+struct ControlOutputs {
+  double elevator_rad = 0.0, aileron_rad = 0.0, rudder_rad = 0.0;
+  double power_lever_frac = 0.0;
+};
+
 class AircraftModel {
  public:
   static AircraftModel load(const AircraftModelFiles& files);
@@ -81,6 +87,10 @@ class AircraftModel {
 
   // Runs control law -> aero and propulsion. No allocation.
   AircraftLoads loads(const ControlInputs& in, const AircraftFeedback& fb, Workspace& ws) const;
+  // The two halves: the control law alone, and aero and propulsion for given
+  // control outputs (a control law sampled and held between samples).
+  ControlOutputs control(const ControlInputs& in, const AircraftFeedback& fb, Workspace& ws) const;
+  AircraftLoads loads(const ControlOutputs& u, const AircraftFeedback& fb, Workspace& ws) const;
 
   const MassProperties& mass() const { return mass_; }
   const daveml::Model& control_model() const { return control_; }

@@ -40,10 +40,13 @@ struct KnownOutside {
   const char* why;
 };
 constexpr KnownOutside kKnownOutside[] = {
-    {"atmos-11", "speedOfSound_ft_s", 1.15, "SIMs' US 1976 gas constant differs by ~2e-6 relative"},
+    // The SIMs' gas constants are not the standard's (docs/results.md, "F-16
+    // cases"): R = a^2/(1.4 T) is 1716.5592 (SIM 5, from the rounded English
+    // sea-level constants), 1716.5616 (SIM 4) and 1716.5589 ft^2/(s^2 R)
+    // (SIM 2) against the standard's 1716.5631. Inside with
+    // --atmosphere equations+english-sea-level (tests/cases/test_f16_variants.cpp).
+    {"atmos-11", "speedOfSound_ft_s", 1.15, "the standard's gas constant; the F-16 SIMs' are 0.9e-6 to 2.4e-6 lower"},
     {"atmos-13p2", "airDensity_slug_ft3", 1.15, "same gas-constant difference as atmos-11"},
-    {"atmos-13p1", "eiVelocity_ft_s_Y", 1.25, "response to the altitude step (elevator saturated), unexplained"},
-    {"atmos-13p4", "eulerAngle_deg_Roll", 1.15, "bank-in after the course offset, unexplained"},
 };
 
 const KnownOutside* known_outside(const std::string& id, const std::string& signal) {

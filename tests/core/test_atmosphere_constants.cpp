@@ -29,6 +29,7 @@ constexpr double kL_R_ft = 0.0065 * 1.8 * 0.3048;
 constexpr double kRoundingRel = 1e-13;
 
 double rel(double a, double b) { return std::abs(a / b - 1.0); }
+bool same(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }  // a is NaN above 86 km
 
 }  // namespace
 
@@ -39,7 +40,7 @@ TEST(AtmosphereConstants, StandardSetIsBitIdenticalToTheStandardEquations) {
     EXPECT_EQ(a.temperature_K, b.temperature_K) << z;
     EXPECT_EQ(a.pressure_Pa, b.pressure_Pa) << z;
     EXPECT_EQ(a.density_kg_m3, b.density_kg_m3) << z;
-    EXPECT_EQ(a.speed_of_sound_m_s, b.speed_of_sound_m_s) << z;
+    EXPECT_TRUE(same(a.speed_of_sound_m_s, b.speed_of_sound_m_s)) << z;
   }
 }
 
@@ -72,8 +73,11 @@ TEST(AtmosphereConstants, EnglishSetFollowsItsClosedFormInTheTroposphere) {
 }
 
 // SIM 05 prints 17 significant digits. Its atmosphere in case 1 (30000 ft to
-// 15600 ft) is the English set to rounding, and is not the standard's: the
-// standard's speed of sound is 1.1e-6 above it, its pressure 1.2e-6 below.
+// 15600 ft) is the English set, and is not the standard's: the standard's
+// speed of sound is 1.1e-6 above it, its pressure 1.2e-6 below. Tolerance:
+// SIM 05's geopotential radius is 20855531.5 ft (its temperatures fit that to
+// 2e-16), 1.2 mm more than 6356766 m, which lowers T by up to 7e-14 relative
+// at 30000 ft and p by the exponent 5.26 times that, 3.7e-13; 1e-12 bounds it.
 TEST(AtmosphereConstants, EnglishSetIsSim05sAtmosphere) {
   const TimeHistory sim5 =
       reference::read_nesc_csv(std::filesystem::path(SIXDOF_TEST_DATA_DIR) / "atmospheric/case_01_DroppedSphere/Atmos_01_sim_05.csv");
@@ -93,7 +97,7 @@ TEST(AtmosphereConstants, EnglishSetIsSim05sAtmosphere) {
     worst_std_a = std::max(worst_std_a, rel(s.speed_of_sound_m_s / units::kFtToM, sim5.columns[a][i]));
     worst_std_p = std::max(worst_std_p, rel(s.pressure_Pa / units::kLbfPerFt2ToPa, sim5.columns[p][i]));
   }
-  EXPECT_LT(worst_eng, kRoundingRel);
+  EXPECT_LT(worst_eng, 1e-12);
   EXPECT_GT(worst_std_a, 1e-6);
   EXPECT_GT(worst_std_p, 1e-6);
 }

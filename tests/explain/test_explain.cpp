@@ -176,7 +176,7 @@ TEST_F(ExplainPaper, Case9TablesAndLateForces) {
 // the first 30 s of the 180 s case carry the signature (and keep the test
 // short). sixdof's trim holds the wings level, so SIM 2's -0.17 deg roll at
 // t0 itself is not reproduced (docs/explain.md); the signals the deflected
-// gravity steers are.
+// gravity steers are. SIM 5's gas constant is its English sea-level constants.
 TEST_F(ExplainPaper, Case11GeocentricGravityAndZeroRateTrim) {
   const sweeps::CaseExplanation e = explain("atmos-11", 30.0);
   ASSERT_TRUE(e.explained) << e.note;
@@ -198,6 +198,17 @@ TEST_F(ExplainPaper, Case11GeocentricGravityAndZeroRateTrim) {
     const auto* s = find_sim(e, other);
     ASSERT_NE(s, nullptr);
     EXPECT_FALSE(contains(s->summary, "gravity along geocentric radius")) << other << ": " << s->summary;
+  }
+  // SIM 5's atmosphere is the rounded English sea-level set (docs/results.md,
+  // F-16 cases): found on its speed of sound and density; SIM 4, whose gas
+  // constant is nearer the standard's (-8.6e-7 against -2.3e-6), is not given it.
+  for (const char* signal : {"speedOfSound_ft_s", "airDensity_slug_ft3"}) {
+    const auto* s5 = find(e, "05", signal);
+    ASSERT_NE(s5, nullptr) << signal;
+    EXPECT_TRUE(s5->named && contains(s5->explanation, "English sea-level constants")) << signal << ": " << s5->explanation;
+    const auto* s4 = find(e, "04", signal);
+    ASSERT_NE(s4, nullptr) << signal;
+    EXPECT_FALSE(s4->named && contains(s4->explanation, "English sea-level constants")) << signal << ": " << s4->explanation;
   }
 }
 

@@ -149,7 +149,8 @@ int main(int argc, char** argv) {
   bool explain_all = false;
   std::string explain_out;
   auto* explain = app.add_subcommand("explain", "attribute each SIM's deviation from sixdof to implementation choices\n"
-                                                "  (atmosphere tables, gravity direction, constants, lag, integrator, trim):\n"
+                                                "  (atmosphere tables and constants, gravity direction, constants, lag, integrator, trim,\n"
+                                                "  control-law timing):\n"
                                                 "  OUT/explain.csv and OUT/explain.h5 (docs/explain.md)\n"
                                                 "  examples: sixdof explain atmos-09 atmos-11 -o out\n"
                                                 "            sixdof explain --all -o out");

@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -640,25 +639,6 @@ TEST(DavemlModel, ConcurrentEvaluationMatchesSerial) {
     });
   for (auto& th : threads) th.join();
   for (int mm : mismatches) EXPECT_EQ(mm, 0);
-}
-
-TEST(DavemlModel, F16AeroSpeedSanity) {
-  const Model m = Model::load(nesc("F16_package/F16_S119_source/F16_aero.dml"));
-  const F16Inputs in(m);
-  std::vector<double> ws = m.make_workspace();
-  const int cx = m.require("aeroBodyForceCoefficient_X");
-  const int n = 200000;
-  double sink = 0.0;
-  const auto t0 = std::chrono::steady_clock::now();
-  for (int i = 0; i < n; ++i) {
-    in.set(ws, 0.5 + 1e-6 * (i % 1000));
-    m.evaluate(ws);
-    sink += ws[static_cast<std::size_t>(cx)];
-  }
-  const double ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / n;
-  std::cout << "[daveml] F16_aero: 9 input writes + evaluate: " << ns << " ns per call (" << sink << ")\n";
-  EXPECT_TRUE(std::isfinite(sink));
-  EXPECT_LT(ns, 100000.0);  // sanity only: microseconds, not milliseconds
 }
 
 }  // namespace

@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -125,15 +124,15 @@ TEST(ReferenceCsv, Sim05TimeIsSinglePrecisionSim06EndsWithDrift) {
   EXPECT_NEAR(s6.time_s.back(), 30.0, 1e-9);
 }
 
-TEST(ReferenceCsv, ReadsLargeFileInMilliseconds) {
+// The largest reference file reads whole; its speed is a benchmark matter
+// (tests never assert wall-clock times).
+TEST(ReferenceCsv, ReadsLargeFile) {
   const fs::path f = case_file("case_03_TumblingBrickDamping", "Atmos_03_sim_05.csv");  // 2.1 MB
-  const auto t0 = std::chrono::steady_clock::now();
   const TimeHistory th = read_nesc_csv(f);
-  const double ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  EXPECT_EQ(th.rows(), 3001u);
-  // ~10 ms optimised on the development machine; generous for debug builds.
-  EXPECT_LT(ms, 250.0) << "reading " << f << " took " << ms << " ms";
+  ASSERT_EQ(th.rows(), 3001u);
+  EXPECT_EQ(th.time_s.front(), 0.0);
+  EXPECT_NEAR(th.time_s.back(), 30.0, 1e-6);  // SIM 05 keeps time in single precision
+  for (std::size_t i = 1; i < th.rows(); ++i) ASSERT_GT(th.time_s[i], th.time_s[i - 1]) << "row " << i;
 }
 
 TEST(ReferenceCsv, UnitsFromNameSuffix) {

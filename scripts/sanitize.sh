@@ -20,5 +20,14 @@ else
 fi
 cmake --build "$dir" -j "$(nproc)"
 export ASAN_OPTIONS=${ASAN_OPTIONS:-halt_on_error=1:abort_on_error=1:detect_leaks=1:strict_string_checks=1}
+# Third-party leaks only (Open MPI at exit): scripts/lsan.supp says why.
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/scripts/lsan.supp:print_suppressions=0}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
-ctest --test-dir "$dir" --output-on-failure -j "$(nproc)" "$@"
+# The MpiBatch tests run the executable under mpirun. Open MPI's own
+# allocations outlive MPI_Finalize; matching them against scripts/lsan.supp
+# needs whole allocation stacks (the fast unwinder stops at the first
+# library frame built without frame pointers), which is slower, so only
+# those tests get fast_unwind_on_malloc=0.
+ctest --test-dir "$dir" --output-on-failure -j "$(nproc)" -E '^MpiBatch\.' "$@"
+ASAN_OPTIONS="$ASAN_OPTIONS:fast_unwind_on_malloc=0" \
+  ctest --test-dir "$dir" --output-on-failure -j "$(nproc)" -R '^MpiBatch\.' "$@"

@@ -355,8 +355,12 @@ std::pair<Scenario, RunSettings> materialize(const VariantSpec& spec, const Vari
         }
       if (!found) overrides.emplace_back(var, model_constant(model, var) + delta);
     } else {
-      double unit_to_si = 1.0;
-      ic_component(s.initial, p, unit_to_si) += delta * unit_to_si;
+      // Two statements: in `ic_component(..., unit) += delta * unit` C++17
+      // sequences the right side first, so it would read the unit before
+      // ic_component sets it (clang does; g++ 12 did not, which hid it).
+      double unit_to_si = 0.0;
+      double& component = ic_component(s.initial, p, unit_to_si);
+      component += delta * unit_to_si;
     }
   }
   return {std::move(s), rs};

@@ -154,6 +154,51 @@ TEST(VariantSpec, ExpansionOrderIsTheCartesianGrid) {
   fs::remove_all(d);
 }
 
+// Every initial-condition dispersion is drawn in the unit its name carries
+// and lands in the scenario in SI. Regression: the delta was once scaled by a
+// unit read before it was set (an order-of-evaluation slip that g++ hid and
+// clang exposed), so ft/s and degrees went in as m/s and radians.
+TEST(VariantSpec, InitialConditionDeltasAreConvertedFromTheNamedUnit) {
+  const Scenario& nominal = catalog().find("atmos-09");
+  struct Named {
+    const char* parameter;
+    double unit_to_si;
+    double (*pick)(const InitialConditions&);
+  };
+  const Named named[] = {
+      {"initial.altitude_msl_ft", units::kFtToM, [](const InitialConditions& i) { return i.position.h_m; }},
+      {"initial.latitude_deg", units::kDegToRad, [](const InitialConditions& i) { return i.position.lat_rad; }},
+      {"initial.longitude_deg", units::kDegToRad, [](const InitialConditions& i) { return i.position.lon_rad; }},
+      {"initial.velocity_ned_ft_s.N", units::kFtToM, [](const InitialConditions& i) { return i.v_EB_N_m_s.x(); }},
+      {"initial.velocity_ned_ft_s.E", units::kFtToM, [](const InitialConditions& i) { return i.v_EB_N_m_s.y(); }},
+      {"initial.velocity_ned_ft_s.D", units::kFtToM, [](const InitialConditions& i) { return i.v_EB_N_m_s.z(); }},
+      {"initial.body_rate_deg_s.p", units::kDegToRad, [](const InitialConditions& i) { return i.w_B_rad_s.x(); }},
+      {"initial.body_rate_deg_s.q", units::kDegToRad, [](const InitialConditions& i) { return i.w_B_rad_s.y(); }},
+      {"initial.body_rate_deg_s.r", units::kDegToRad, [](const InitialConditions& i) { return i.w_B_rad_s.z(); }},
+      {"initial.euler_deg.roll", units::kDegToRad, [](const InitialConditions& i) { return i.attitude_BN.roll_rad; }},
+      {"initial.euler_deg.pitch", units::kDegToRad, [](const InitialConditions& i) { return i.attitude_BN.pitch_rad; }},
+      {"initial.euler_deg.yaw", units::kDegToRad, [](const InitialConditions& i) { return i.attitude_BN.yaw_rad; }},
+  };
+  for (const Named& n : named) {
+    sweeps::VariantSpec spec;
+    spec.name = "units";
+    spec.cases = {"atmos-09"};
+    spec.samples = 1;
+    spec.seed = 7;
+    sweeps::Dispersion d;
+    d.parameter = n.parameter;
+    d.sigma = 3.0;
+    spec.dispersions = {d};
+    sweeps::validate(spec, catalog());
+    const sweeps::Variant v = sweeps::expand(spec).at(0);
+    ASSERT_NE(v.deltas.at(0), 0.0) << n.parameter;
+    const Scenario s = sweeps::materialize(spec, v, nominal, SIXDOF_TEST_DATA_DIR).first;
+    // One addition of a converted delta: exact to the rounding of that sum.
+    const double expected = n.pick(nominal.initial) + v.deltas[0] * n.unit_to_si;
+    EXPECT_DOUBLE_EQ(n.pick(s.initial), expected) << n.parameter << " delta " << v.deltas[0];
+  }
+}
+
 TEST(ConstantsSet, SpreadsheetReproducesTheWorkbookEciState) {
   // CASES.md case 1: workbook ECI X = 20955646.995080002 ft, Y-velocity
   // 1528.1094637639699 ft/s (computed with 3.28084 ft/m and 0.004178073 deg/s).

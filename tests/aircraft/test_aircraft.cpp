@@ -15,16 +15,14 @@
 #include "core/scenario/run.hpp"
 #include "core/trim/level_flight.hpp"
 #include "reference/catalog.hpp"
+#include "tests/support/catalog.hpp"
 
 using namespace sixdof;
 using namespace sixdof::units;
 
 namespace {
 
-const reference::Catalog& catalog() {
-  static const reference::Catalog c = reference::Catalog::load(SIXDOF_TEST_CASES_DIR);
-  return c;
-}
+using sixdof::test::catalog;
 
 AircraftTrim trim_case(const std::string& id, TrimDefinition d,
                        GravityDirection g = GravityDirection::FullVector) {

@@ -11,15 +11,13 @@
 #include "core/scenario/aircraft_flight.hpp"
 #include "core/scenario/run.hpp"
 #include "reference/catalog.hpp"
+#include "tests/support/catalog.hpp"
 
 using namespace sixdof;
 
 namespace {
 
-const reference::Catalog& catalog() {
-  static const reference::Catalog c = reference::Catalog::load(SIXDOF_TEST_CASES_DIR);
-  return c;
-}
+using sixdof::test::catalog;
 
 RunSettings continuous() {
   RunSettings s;

@@ -19,16 +19,14 @@
 #include "batch/shards.hpp"
 #include "reference/catalog.hpp"
 #include "sweeps/variant_spec.hpp"
+#include "tests/support/catalog.hpp"
 
 using namespace sixdof;
 namespace fs = std::filesystem;
 
 namespace {
 
-const reference::Catalog& catalog() {
-  static const reference::Catalog c = reference::Catalog::load(SIXDOF_TEST_CASES_DIR);
-  return c;
-}
+using sixdof::test::catalog;
 
 fs::path temp_dir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("sixdof_mpi_" + name + "_" + std::to_string(::getpid()));

@@ -10,15 +10,13 @@
 #include "reference/comparison.hpp"
 #include "reference/nesc_csv.hpp"
 #include "core/scenario/run.hpp"
+#include "tests/support/catalog.hpp"
 
 using namespace sixdof;
 
 namespace {
 
-const reference::Catalog& catalog() {
-  static const reference::Catalog c = reference::Catalog::load(SIXDOF_TEST_CASES_DIR);
-  return c;
-}
+using sixdof::test::catalog;
 
 std::vector<std::string> runnable_ids() {
   std::vector<std::string> ids;

@@ -16,16 +16,14 @@
 #include "reference/comparison.hpp"
 #include "reference/nesc_csv.hpp"
 #include "sweeps/variant_options.hpp"
+#include "tests/support/catalog.hpp"
 
 using namespace sixdof;
 using V = reference::SignalComparison::Verdict;
 
 namespace {
 
-const reference::Catalog& catalog() {
-  static const reference::Catalog c = reference::Catalog::load(SIXDOF_TEST_CASES_DIR);
-  return c;
-}
+using sixdof::test::catalog;
 
 const reference::SignalComparison& signal_of(const reference::CaseComparison& c, const std::string& name) {
   for (const auto& s : c.signals)

@@ -13,6 +13,7 @@
 #include "core/scenario/aircraft_flight.hpp"
 #include "core/scenario/simulation.hpp"
 #include "reference/catalog.hpp"
+#include "tests/support/catalog.hpp"
 
 namespace {
 std::atomic<long> g_allocations{0};
@@ -42,10 +43,7 @@ void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
 using namespace sixdof;
 
 namespace {
-const reference::Catalog& catalog() {
-  static const reference::Catalog c = reference::Catalog::load(SIXDOF_TEST_CASES_DIR);
-  return c;
-}
+using sixdof::test::catalog;
 
 template <class Flight>
 long allocations_in_steps(Flight& flight, typename Flight::State x) {

@@ -15,6 +15,7 @@
 #include "reference/catalog.hpp"
 #include "reference/nesc_csv.hpp"
 #include "sweeps/explain.hpp"
+#include "tests/support/catalog.hpp"
 
 namespace sixdof {
 namespace {
@@ -106,10 +107,7 @@ TEST(ExplainH5, GroupsRoundTrip) {
 
 // ---- the paper as a test ----------------------------------------------------
 
-const reference::Catalog& catalog() {
-  static const reference::Catalog c = reference::Catalog::load(SIXDOF_TEST_CASES_DIR);
-  return c;
-}
+using sixdof::test::catalog;
 
 const sweeps::SignalExplanation* find(const sweeps::CaseExplanation& e, const std::string& sim, const std::string& signal) {
   for (const auto& s : e.sims)

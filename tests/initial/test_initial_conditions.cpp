@@ -25,6 +25,7 @@
 #include "reference/initial_state_reader.hpp"
 #include "reference/nesc_csv.hpp"
 #include "sweeps/variant_spec.hpp"
+#include "tests/support/catalog.hpp"
 
 using namespace sixdof;
 using namespace sixdof::units;
@@ -32,10 +33,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const reference::Catalog& catalog() {
-  static const reference::Catalog c = reference::Catalog::load(SIXDOF_TEST_CASES_DIR);
-  return c;
-}
+using sixdof::test::catalog;
 
 std::vector<std::string> ids(bool atmospheric_only) {
   std::vector<std::string> out;

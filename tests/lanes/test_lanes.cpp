@@ -24,16 +24,14 @@
 #include "core/vehicle/daveml/model.hpp"
 #include "reference/catalog.hpp"
 #include "sweeps/variant_spec.hpp"
+#include "tests/support/catalog.hpp"
 
 using namespace sixdof;
 namespace fs = std::filesystem;
 
 namespace {
 
-const reference::Catalog& catalog() {
-  static const reference::Catalog c = reference::Catalog::load(SIXDOF_TEST_CASES_DIR);
-  return c;
-}
+using sixdof::test::catalog;
 
 // Equal bit patterns (so NaN == NaN and +0 != -0 are judged as stored).
 bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }

@@ -12,13 +12,11 @@
 
 #include "core/scenario/orbital_flight.hpp"
 #include "reference/catalog.hpp"
+#include "tests/support/catalog.hpp"
 
 namespace sixdof::orbital_test {
 
-inline const reference::Catalog& catalog() {
-  static const reference::Catalog c = reference::Catalog::load(SIXDOF_TEST_CASES_DIR);
-  return c;
-}
+using sixdof::test::catalog;
 
 // Runs case `id` with its definition changed by `edit` and the given fixed RK4 step.
 template <class Edit>

@@ -6,14 +6,12 @@
 
 #include "core/math/units.hpp"
 #include "reference/catalog.hpp"
+#include "tests/support/catalog.hpp"
 
 using namespace sixdof;
 
 namespace {
-const reference::Catalog& catalog() {
-  static const reference::Catalog c = reference::Catalog::load(SIXDOF_TEST_CASES_DIR);
-  return c;
-}
+using sixdof::test::catalog;
 }  // namespace
 
 TEST(Catalog, EveryCaseIdOfTheCommandContractIsDefined) {

@@ -15,16 +15,14 @@
 #include "reference/catalog.hpp"
 #include "sweeps/variant_spec.hpp"
 #include "tests/reliability/reliability_support.hpp"
+#include "tests/support/catalog.hpp"
 
 using namespace sixdof;
 using namespace sixdof::reliability;
 
 namespace {
 
-const reference::Catalog& catalog() {
-  static const reference::Catalog c = reference::Catalog::load(SIXDOF_TEST_CASES_DIR);
-  return c;
-}
+using sixdof::test::catalog;
 
 // A store of two variants of one case, made directly (no simulation).
 fs::path tiny_store(const fs::path& dir) {

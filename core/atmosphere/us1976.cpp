@@ -15,15 +15,11 @@ struct Layer {
   double h_base_m;     // geopotential base height H_b (m')
   double lapse_K_m;    // L_b (K/m')
 };
-// Table 4 of the standard: base geopotential heights and molecular-scale
-// temperature gradients of the seven layers up to 84.852 km'.
-constexpr std::array<Layer, 7> kLayers{{{0.0, -0.0065},
-                                        {11000.0, 0.0},
-                                        {20000.0, 0.0010},
-                                        {32000.0, 0.0028},
-                                        {47000.0, 0.0},
-                                        {51000.0, -0.0028},
-                                        {71000.0, -0.0020}}};
+constexpr std::array<Layer, 7> kLayers = [] {
+  std::array<Layer, 7> layers{};
+  for (std::size_t i = 0; i < layers.size(); ++i) layers[i] = {kLayerBase_m[i], kLayerLapse_K_m[i]};
+  return layers;
+}();
 
 double layer_pressure(const Layer& L, double T_base_K, double p_base_Pa, double gmr_K_m, double H) {
   const double dH = H - L.h_base_m;
@@ -31,11 +27,11 @@ double layer_pressure(const Layer& L, double T_base_K, double p_base_Pa, double 
   return p_base_Pa * std::pow(T_base_K / (T_base_K + L.lapse_K_m * dH), gmr_K_m / L.lapse_K_m);  // eq. 33a
 }
 
-double gmr_K_m(const SeaLevelConstants& c) { return c.g0_m_s2 * c.M0_kg_kmol / c.Rstar_J_kmolK; }
-
 const LayerBases kStandardBases = make_layer_bases(kStandardConstants);
 
 }  // namespace
+
+double gmr_K_m(const SeaLevelConstants& c) { return c.g0_m_s2 * c.M0_kg_kmol / c.Rstar_J_kmolK; }
 
 double geopotential_from_geometric_m(double z_m) { return kR0_m * z_m / (kR0_m + z_m); }  // eq. 18
 

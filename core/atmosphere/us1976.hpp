@@ -46,6 +46,11 @@ inline constexpr double kLowerTopAltitude_m = 86000.0;  // top of the hydrostati
 inline constexpr double kMaxAltitude_m = 1000000.0;
 double geopotential_from_geometric_m(double z_m);
 
+// Table 4 of the standard: base geopotential heights H_b [m'] and
+// molecular-scale temperature gradients L_b [K/m'] of the seven layers up to 84.852 km'.
+inline constexpr double kLayerBase_m[7] = {0.0, 11000.0, 20000.0, 32000.0, 47000.0, 51000.0, 71000.0};
+inline constexpr double kLayerLapse_K_m[7] = {-0.0065, 0.0, 0.0010, 0.0028, 0.0, -0.0028, -0.0020};
+
 // The constants of the hydrostatic part (0..86 km) that a tool may round: the
 // sea-level temperature and pressure, the gas constant (as R* and M0, so that
 // the standard's set keeps the standard's arithmetic bit for bit) and g0. The
@@ -73,6 +78,8 @@ struct LayerBases {
   double p_Pa[7];
 };
 LayerBases make_layer_bases(const SeaLevelConstants& c);
+// g0 M0 / R* [K/m'], the hydrostatic exponent's factor.
+double gmr_K_m(const SeaLevelConstants& c);
 // The hydrostatic equations with the given bases, -5 km <= z <= 86 km
 // (AtmosphereRangeError outside).
 AtmosphereState lower_equations(double z_m, const LayerBases& bases);
@@ -122,6 +129,8 @@ class Atmosphere {
   Form form() const { return form_; }
   Above86km above_86km() const { return above_; }
   SeaLevelSet sea_level() const { return sea_level_; }
+  // The hydrostatic layers' bases and constants this model uses up to 86 km.
+  const us1976::LayerBases& layer_bases() const { return bases_; }
   std::string description() const;
 
  private:

@@ -6,35 +6,41 @@
 // column k holds state component k (r_EB_I, v_EB_I, q_IB, w_IB_B as in
 // eom/rigid_body.hpp) of every lane, contiguous. The integrators of
 // integrators/steppers.hpp run on it unchanged: their stage arithmetic is
-// coefficient-wise, so it is vectorised across the lanes. The aero DAVE-ML
-// program is evaluated for the whole pack at once (daveml::LaneProgram, one
-// interpreter pass for W lanes). The environment (ECI -> ECEF, geodetic
-// position, gravitation, US 1976, air data) and the rigid-body equations run
-// per lane through the same functions as the scalar AtmosphericFlight.
+// coefficient-wise, so it is vectorised across the lanes. The derivative is
+// evaluated for the whole pack by the lane kernels (pack_kernel.hpp: ECI ->
+// ECEF, geodetic position, gravitation, US 1976, air data, loads, rigid-body
+// equations in vector arithmetic, compiled per ISA and chosen at run time)
+// and one daveml::LaneProgram pass for the aero model. Recording observes
+// each lane with the scalar AtmosphericFlight.
 //
-// Equality: every lane is bit-identical to simulate() of its variant alone
-// (same operations in the same order on every value; the build does not
-// contract a*b+c into FMA, -ffp-contract=off). Tested for cases 1-10 and the
-// fixed-step integrators (tests/lanes/).
+// Equality: not bit for bit (pack_kernel.hpp says where the formulas'
+// rounding differs); every lane agrees with simulate() of its variant alone
+// to 1e-12 relative (the tumbling brick: within a bound from its own
+// sensitivity to a 1-ulp change), tested for cases 1-10, the fixed-step
+// integrators and every ISA the CPU has (tests/lanes/).
 #pragma once
 #include <cstddef>
 #include <span>
 #include <vector>
 
+#include "core/lanes/pack_kernel.hpp"
 #include "core/scenario/simulation.hpp"
 
 namespace sixdof::lanes {
 
 // Pack widths simulate_pack runs (others run lane by lane on the scalar path).
-inline constexpr int kDefaultLanes = 4;
 bool supported_width(std::size_t lanes);
+// The width batches use by default: 8 (one AVX-512 register, two AVX2 or four
+// SSE2 ones; docs/performance.md has the measured widths).
+inline constexpr int kDefaultLanes = 8;
 
 // A variant may join a pack: a sphere/brick case (no aircraft, orbital or
 // rocket definition), an explicit fixed-step integrator (euler, rk2, rk3, rk4,
 // abm4) and no recording lag. Adaptive integrators stay scalar.
 bool lane_eligible(const Scenario& scenario, const RunSettings& settings);
-// Two eligible variants may share a pack: the same case and time grid and the
-// same aero model file (their compiled programs are then checked equal).
+// Two eligible variants may share a pack: the same case and time grid, the
+// same Earth, gravitation and wind, and the same aero model file (their
+// compiled programs are then checked equal).
 bool lane_compatible(const Scenario& a, const Scenario& b);
 
 // Runs the pack (scenarios[l] with vehicles[l], one settings for all, the
@@ -43,14 +49,16 @@ bool lane_compatible(const Scenario& a, const Scenario& b);
 // settings). If any lane fails, or the width is not supported, every lane is
 // run again alone on the scalar path, so statuses and partial histories are
 // exactly the scalar ones. Throws what simulate() throws for bad settings.
+// isa: the lane kernels' instruction set (default: the widest this CPU has).
 std::vector<RunResult> simulate_pack(std::span<const Scenario* const> scenarios,
-                                     std::span<const Vehicle* const> vehicles, const RunSettings& settings);
+                                     std::span<const Vehicle* const> vehicles, const RunSettings& settings,
+                                     LaneIsa isa = best_lane_isa());
 
-// Evaluates the pack's derivative n times at the lanes' initial states and
-// returns the last result (for the benchmark: the cost of one lane-batched
+// Evaluates the pack's derivative n times at the lanes' initial states (at
+// time t_s: the Earth's rotation angle) and returns the last result (for the benchmark: the cost of one lane-batched
 // derivative evaluation). Width must be supported.
 std::vector<State13> pack_derivatives(std::span<const Scenario* const> scenarios,
                                       std::span<const Vehicle* const> vehicles, const RunSettings& settings,
-                                      long n);
+                                      long n, LaneIsa isa = best_lane_isa(), double t_s = 0.0);
 
 }  // namespace sixdof::lanes

@@ -1,19 +1,27 @@
 // The lane pack as a Flight for run_flight (core/scenario/run_loop.hpp): W
 // variants of one sphere/brick case, state W x 13 structure-of-arrays
-// (column k = state component k of every lane). Used through simulate_pack
-// (atmospheric_pack.hpp); exposed for the tests (the step loop allocates
-// nothing). simulate_pack runs W = 2, 4, 8.
+// (column k = state component k of every lane), its derivative evaluated by
+// the lane kernels (pack_kernel.hpp) around one daveml::LaneProgram pass.
+// Used through simulate_pack (atmospheric_pack.hpp); exposed for the tests
+// (the step loop allocates nothing). simulate_pack runs W = 2, 4, 8.
 #pragma once
 #include <array>
+#include <cmath>
 #include <limits>
 #include <span>
 #include <vector>
 
 #include "core/recording/signals.hpp"
 #include "core/scenario/simulation.hpp"
+#include "core/lanes/pack_kernel.hpp"
 #include "core/vehicle/daveml/model.hpp"
 
 namespace sixdof::lanes {
+
+// The pack's shared environment and per-lane mass properties as the kernels
+// take them (atmospheric_pack.cpp).
+PackEnvironment pack_environment(const Scenario& scenario, const RunSettings& settings);
+PackVehicles pack_vehicles(std::span<const Vehicle* const> vehicles);
 
 template <int W>
 class AtmosphericPack {
@@ -21,7 +29,8 @@ class AtmosphericPack {
   using State = Eigen::Matrix<double, W, 13>;  // column-major: column k = component k of every lane
 
   AtmosphericPack(std::span<const Scenario* const> scenarios, std::span<const Vehicle* const> vehicles,
-                  const RunSettings& settings) {
+                  const RunSettings& settings, LaneIsa isa = best_lane_isa())
+      : kernels_(kernels(isa, W)), atmosphere_(settings.atmosphere) {
     std::vector<daveml::Model> models;
     flights_.reserve(W);
     for (int l = 0; l < W; ++l) {
@@ -32,6 +41,8 @@ class AtmosphericPack {
     }
     aero_ = daveml::LaneProgram(models);
     aero_ws_ = aero_.make_workspace();
+    env_ = pack_environment(*scenarios.front(), settings);
+    vehicles_ = pack_vehicles(vehicles);
   }
 
   State initial_state() const {
@@ -41,33 +52,43 @@ class AtmosphericPack {
   }
 
   void operator()(double t, const State& x, State& dxdt) {
+    // R_EI as rotation_z_passive computes it, once for the pack.
+    const double angle_rad = env_.omega_rad_s * t;
+    if (!kernels_.environment(env_, std::cos(angle_rad), std::sin(angle_rad), x.data(), s_)) {
+      for (int l = 0; l < W; ++l) {  // tables, above 86 km, or out of range (throws here as the scalar path does)
+        const AtmosphereState a = atmosphere_.at(s_.h_m[l]);
+        s_.density_kg_m3[l] = a.density_kg_m3;
+        s_.speed_of_sound_m_s[l] = a.speed_of_sound_m_s;
+      }
+      kernels_.air_data(env_, x.data(), s_);
+    }
     double* ws = aero_ws_.data();
     for (int l = 0; l < W; ++l) {
-      const auto ul = static_cast<std::size_t>(l);
-      x_[ul] = x.row(l).transpose();
-      flights_[ul].environment(t, x_[ul], obs_[ul]);
-      flights_[ul].vehicle().aero.write_inputs(obs_[ul].air, ws + l, W);
+      const CoefficientAero& aero = flights_[static_cast<std::size_t>(l)].vehicle().aero;
+      AirData air;
+      air.v_air_B_m_s = Vector3(s_.v_air_B[0][l], s_.v_air_B[1][l], s_.v_air_B[2][l]);
+      air.tas_m_s = s_.tas_m_s[l];
+      air.mach = s_.mach[l];
+      air.w_air_B_rad_s = Vector3(s_.w_air_B[0][l], s_.w_air_B[1][l], s_.w_air_B[2][l]);
+      if (aero.reads_alpha()) air.alpha_rad = angle_of_attack_rad(air.v_air_B_m_s);
+      if (aero.reads_beta()) air.beta_rad = sideslip_rad(air.v_air_B_m_s, air.tas_m_s);
+      aero.write_inputs(air, ws + l, W);
     }
     aero_.evaluate(aero_ws_);
     for (int l = 0; l < W; ++l) {
-      const auto ul = static_cast<std::size_t>(l);
-      const AtmosphericFlight& f = flights_[ul];
-      obs_[ul].aero_Mrc = f.vehicle().aero.loads_from_outputs(obs_[ul].air, ws + l, W);
-      f.complete(obs_[ul]);
-      dxdt.row(l) = f.derivative(x_[ul], obs_[ul]).transpose();
+      const AeroCoefficients k = flights_[static_cast<std::size_t>(l)].vehicle().aero.coefficients(ws + l, W);
+      s_.cd[l] = k.cd, s_.cl[l] = k.cl, s_.cy[l] = k.cy;
+      s_.croll[l] = k.croll, s_.cpitch[l] = k.cpitch, s_.cyaw[l] = k.cyaw;
+      s_.sref_m2[l] = k.sref_m2, s_.bspan_m[l] = k.bspan_m, s_.cbar_m[l] = k.cbar_m;
     }
+    kernels_.derivative(vehicles_, s_, x.data(), dxdt.data());
   }
 
-  void project(State& x) {
-    for (int l = 0; l < W; ++l) {
-      State13 xl = x.row(l).transpose();
-      flights_[static_cast<std::size_t>(l)].project(xl);
-      x.row(l) = xl.transpose();
-    }
-  }
+  void project(State& x) { kernels_.normalize_attitude(x.data()); }
   double next_event_after(double) const { return std::numeric_limits<double>::infinity(); }
   void apply_event(double, State&) const {}
-  // Each lane into its own history; run_flight's own history stays empty.
+  // Each lane into its own history (the scalar observation of the lane's
+  // state); run_flight's own history stays empty.
   void record(TimeHistory&, double t, const State& x) {
     for (int l = 0; l < W; ++l) {
       const auto ul = static_cast<std::size_t>(l);
@@ -78,11 +99,14 @@ class AtmosphericPack {
   std::array<TimeHistory, W>& histories() { return histories_; }
 
  private:
-  std::vector<AtmosphericFlight> flights_;  // per lane: environment, loads, recording (the scalar code)
+  const KernelFunctions& kernels_;
+  Atmosphere atmosphere_;
+  std::vector<AtmosphericFlight> flights_;  // per lane: initial state, aero ports, recording (the scalar code)
   daveml::LaneProgram aero_;
   std::vector<double> aero_ws_;
-  std::array<State13, W> x_;
-  std::array<Observation, W> obs_;
+  PackEnvironment env_;
+  PackVehicles vehicles_;
+  PackScratch s_;
   std::array<TimeHistory, W> histories_;
 };
 

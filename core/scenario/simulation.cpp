@@ -74,8 +74,8 @@ void observe_environment(const EarthModel& earth, const GravityField& gravity, c
   AirData& air = o.air;
   air.v_air_B_m_s = o.R_BN * v_air_N;
   air.tas_m_s = air.v_air_B_m_s.norm();
-  air.alpha_rad = std::atan2(air.v_air_B_m_s.z(), air.v_air_B_m_s.x());
-  air.beta_rad = air.tas_m_s > 0.0 ? std::asin(air.v_air_B_m_s.y() / air.tas_m_s) : 0.0;
+  air.alpha_rad = angle_of_attack_rad(air.v_air_B_m_s);
+  air.beta_rad = sideslip_rad(air.v_air_B_m_s, air.tas_m_s);
   air.mach = air.tas_m_s / o.air_state.speed_of_sound_m_s;
   air.qbar_Pa = 0.5 * o.air_state.density_kg_m3 * air.tas_m_s * air.tas_m_s;
   // The air mass turns with the Earth: body rate relative to it is w_EB.

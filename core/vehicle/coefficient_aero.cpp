@@ -47,22 +47,34 @@ void CoefficientAero::write_inputs(const AirData& air, double* ws, std::size_t s
   mach_.write_si(ws, stride, air.mach);
 }
 
+AeroCoefficients CoefficientAero::coefficients(const double* ws, std::size_t stride) const {
+  AeroCoefficients k;
+  k.cd = cd_.read_si(ws, stride);
+  k.cl = cl_.read_si(ws, stride);
+  k.cy = cy_.read_si(ws, stride);
+  k.croll = croll_.read_si(ws, stride);
+  k.cpitch = cpitch_.read_si(ws, stride);
+  k.cyaw = cyaw_.read_si(ws, stride);
+  k.sref_m2 = sref_.read_si(ws, stride);
+  k.bspan_m = bspan_.read_si(ws, stride);
+  k.cbar_m = cbar_.read_si(ws, stride);
+  if ((k.croll != 0.0 || k.cyaw != 0.0) && bspan_.slot < 0)
+    throw daveml::ModelError(model_.file().string() + ": rolling/yawing moment coefficient without referenceWingSpan");
+  if (k.cpitch != 0.0 && cbar_.slot < 0)
+    throw daveml::ModelError(model_.file().string() + ": pitching moment coefficient without referenceWingChord");
+  return k;
+}
+
 AeroLoads CoefficientAero::loads_from_outputs(const AirData& air, const double* ws, std::size_t stride) const {
   AeroLoads out;
   if (air.qbar_Pa <= 0.0 || air.tas_m_s <= 0.0) return out;  // no air-relative motion, no load
-  const double qs = air.qbar_Pa * sref_.read_si(ws, stride);
+  const AeroCoefficients k = coefficients(ws, stride);
+  const double qs = air.qbar_Pa * k.sref_m2;
   const Vector3 v_hat = air.v_air_B_m_s / air.tas_m_s;
   // Lift is normal to V in the body x-z plane, positive towards -z (stability axes).
   const Vector3 lift_hat(std::sin(air.alpha_rad), 0.0, -std::cos(air.alpha_rad));
-  out.force_B_N = qs * (-cd_.read_si(ws, stride) * v_hat + cl_.read_si(ws, stride) * lift_hat +
-                        Vector3(0.0, cy_.read_si(ws, stride), 0.0));
-  const double b = bspan_.read_si(ws, stride), c = cbar_.read_si(ws, stride);
-  const double cl = croll_.read_si(ws, stride), cm = cpitch_.read_si(ws, stride), cn = cyaw_.read_si(ws, stride);
-  if ((cl != 0.0 || cn != 0.0) && bspan_.slot < 0)
-    throw daveml::ModelError(model_.file().string() + ": rolling/yawing moment coefficient without referenceWingSpan");
-  if (cm != 0.0 && cbar_.slot < 0)
-    throw daveml::ModelError(model_.file().string() + ": pitching moment coefficient without referenceWingChord");
-  out.moment_Mrc_B_Nm = qs * Vector3(cl * b, cm * c, cn * b);
+  out.force_B_N = qs * (-k.cd * v_hat + k.cl * lift_hat + Vector3(0.0, k.cy, 0.0));
+  out.moment_Mrc_B_Nm = qs * Vector3(k.croll * k.bspan_m, k.cpitch * k.cbar_m, k.cyaw * k.bspan_m);
   return out;
 }
 

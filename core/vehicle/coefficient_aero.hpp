@@ -6,6 +6,7 @@
 // (PB/QB/RB, body rates relative to the air mass), angleOfAttack,
 // angleOfSideslip, mach. Units are converted at this boundary.
 #pragma once
+#include <cmath>
 #include <filesystem>
 #include <span>
 #include <string>
@@ -27,6 +28,18 @@ struct AirData {
   Vector3 w_air_B_rad_s = Vector3::Zero();  // body rate relative to the air mass (= w.r.t. Earth)
 };
 
+// Air-data angles of the body velocity relative to the air mass (beta 0 at rest).
+inline double angle_of_attack_rad(const Vector3& v_air_B_m_s) { return std::atan2(v_air_B_m_s.z(), v_air_B_m_s.x()); }
+inline double sideslip_rad(const Vector3& v_air_B_m_s, double tas_m_s) {
+  return tas_m_s > 0.0 ? std::asin(v_air_B_m_s.y() / tas_m_s) : 0.0;
+}
+
+// The model's outputs in SI: total coefficients and reference geometry.
+struct AeroCoefficients {
+  double cd = 0.0, cl = 0.0, cy = 0.0, croll = 0.0, cpitch = 0.0, cyaw = 0.0;
+  double sref_m2 = 0.0, bspan_m = 0.0, cbar_m = 0.0;
+};
+
 struct AeroLoads {
   Vector3 force_B_N = Vector3::Zero();
   Vector3 moment_Mrc_B_Nm = Vector3::Zero();  // about the moment reference centre
@@ -44,6 +57,12 @@ class CoefficientAero {
   // (stride 1: a scalar workspace; lane l of a daveml::LaneProgram: ws + l, W).
   void write_inputs(const AirData& air, double* ws, std::size_t stride) const;
   AeroLoads loads_from_outputs(const AirData& air, const double* ws, std::size_t stride) const;
+  // The outputs alone (the lane kernels form the loads); throws ModelError for
+  // a moment coefficient without its reference length.
+  AeroCoefficients coefficients(const double* ws, std::size_t stride) const;
+  // Whether the model reads the air-data angles (else they need not be computed).
+  bool reads_alpha() const { return alpha_.bound(); }
+  bool reads_beta() const { return beta_.bound(); }
   const daveml::Model& model() const { return model_; }
 
  private:

@@ -1,20 +1,28 @@
-// The lane path (core/lanes/, batch/lane_packs): every lane of a pack is
-// bit-identical to the scalar run of its variant. No tolerance: the lane
-// path performs the same IEEE operations in the same order on every value,
-// so any difference at all is a bug.
-//   - daveml::LaneProgram against Model::evaluate on every slot, with random
+// The lane path (core/lanes/, batch/lane_packs):
+//   - daveml::LaneProgram against Model::evaluate on every slot, bit for bit
+//     (it performs the same IEEE operations in the same order), with random
 //     inputs that make the lanes take different branches and table cells;
+//   - the lane kernels' derivative against the scalar one, in every US 1976
+//     layer;
 //   - packs of cases 1-10 x euler/rk2/rk3/rk4/abm4 with dispersed initial
-//     conditions, aero and inertia constants, against simulate();
+//     conditions, aero and inertia constants, against simulate(), on every
+//     ISA of this CPU (the contract: expect_pack_equals_scalar);
 //   - a pack with a failing lane gives the scalar statuses and histories;
-//   - a Monte-Carlo batch gives the same store with and without lanes.
+//   - a Monte-Carlo batch gives the scalar store's statuses and, within the
+//     contract, its histories.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <bit>
 #include <cstdint>
 #include <fstream>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <numbers>
+#include <set>
 #include <random>
+#include <sstream>
 
 #include "batch/batch_runner.hpp"
 #include "batch/batch_store.hpp"
@@ -48,6 +56,58 @@ bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == s
                                              << a.columns[k][i] << " vs " << b.columns[k][i];
   }
   return ::testing::AssertionSuccess();
+}
+
+// The vector a NESC signal is a component of ("eiPosition_ft" of
+// "eiPosition_ft_X"), or the signal itself.
+std::string vector_of(const std::string& name) {
+  if (name == "latitude_deg" || name == "longitude_deg") return "geodetic position angle";
+  const std::size_t u = name.rfind('_');
+  if (u == std::string::npos) return name;
+  static const std::set<std::string> kComponents{"X", "Y", "Z", "Roll", "Pitch", "Yaw", "L", "M", "N"};
+  return kComponents.count(name.substr(u + 1)) ? name.substr(0, u) : name;
+}
+
+// Worst difference of a lane's history from the scalar one, relative to the
+// scale of what each signal measures: the largest magnitude over the run of
+// any component of its vector (a component that is zero but for rounding,
+// such as the north position of an equatorial flight, is judged against the
+// vector's size, not against its own rounding noise). Names and times must
+// match exactly.
+struct HistoryDifference {
+  double relative = 0.0;
+  std::string where;
+};
+HistoryDifference history_difference(const TimeHistory& a, const TimeHistory& b) {
+  HistoryDifference d;
+  if (a.names != b.names || a.time_s != b.time_s || a.columns.size() != b.columns.size()) {
+    d.relative = std::numeric_limits<double>::infinity();
+    d.where = "signal names, record times or column counts differ";
+    return d;
+  }
+  std::map<std::string, double> scales;
+  // Latitude and longitude locate the position: their scale is the angle
+  // whose arc is the Earth's radius (1 rad), as the position vector's is that radius.
+  scales["geodetic position angle"] = 180.0 / std::numbers::pi;
+  for (std::size_t k = 0; k < b.columns.size(); ++k)
+    for (double v : b.columns[k]) scales[vector_of(b.names[k])] = std::max(scales[vector_of(b.names[k])], std::abs(v));
+  for (std::size_t k = 0; k < a.columns.size(); ++k) {
+    const double scale = scales[vector_of(b.names[k])];
+    for (std::size_t i = 0; i < a.columns[k].size(); ++i) {
+      const double x = a.columns[k][i], y = b.columns[k][i];
+      if (std::isnan(x) && std::isnan(y)) continue;  // rows after a failure
+      const double diff = std::abs(x - y);
+      const double rel = diff == 0.0 ? 0.0 : scale > 0.0 ? diff / scale : std::numeric_limits<double>::infinity();
+      if (!(rel <= d.relative)) {
+        d.relative = std::isnan(rel) ? std::numeric_limits<double>::infinity() : rel;
+        std::ostringstream w;
+        w << a.names[k] << " at t = " << a.time_s[i] << ": " << a.columns[k][i] << " vs " << b.columns[k][i]
+          << " (scale " << scale << ")";
+        d.where = w.str();
+      }
+    }
+  }
+  return d;
 }
 
 // --- daveml::LaneProgram ----------------------------------------------------
@@ -174,27 +234,117 @@ Lanes dispersed(const std::string& id, const std::string& integrator, double ste
   return lanes;
 }
 
+// How far the scalar run of a lane moves when its initial body rate changes
+// by one ulp (the largest over the three axes): the run's own amplification
+// of a rounding-sized change.
+double one_ulp_sensitivity(const Scenario& scenario, const Vehicle& vehicle, const RunSettings& settings,
+                           const TimeHistory& reference) {
+  double worst = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    Scenario s = scenario;
+    s.initial.w_B_rad_s[k] = std::nextafter(s.initial.w_B_rad_s[k], 1e300);
+    worst = std::max(worst, history_difference(simulate(s, vehicle, settings).history, reference).relative);
+  }
+  return worst;
+}
+
+// The contract of core/lanes/atmospheric_pack.hpp. Every lane within 1e-12
+// of its scalar run, relative to the scale of each signal's vector. A lane
+// whose scalar run amplifies rounding (the tumbling brick, intermediate-axis
+// instability) may differ by up to 30 times its one-ulp sensitivity: the
+// lane path changes the rounding of every derivative evaluation, not of one
+// initial value (measured ratio up to 8 on the lanes below; 30 keeps the
+// bound about four times above that without reaching the size of a
+// formula error, which shows up at 1e-6 and above). Every ISA the CPU has
+// runs the pack (their results differ in the last bits through libmvec's
+// pow/exp variants, so each is held to the contract).
 void expect_pack_equals_scalar(const Lanes& lanes) {
-  const std::vector<RunResult> packed = lanes::simulate_pack(lanes.sp, lanes.vp, lanes.settings);
-  ASSERT_EQ(packed.size(), lanes.sp.size());
-  for (std::size_t l = 0; l < packed.size(); ++l) {
-    const RunResult alone = simulate(*lanes.sp[l], *lanes.vp[l], lanes.settings);
-    // ok on both sides: the pack itself ran (a failing lane would have sent
-    // the whole pack back to the scalar path).
-    ASSERT_TRUE(alone.ok) << alone.status;
-    EXPECT_EQ(packed[l].status, alone.status);
-    EXPECT_TRUE(same_history(packed[l].history, alone.history)) << "lane " << l;
+  std::vector<RunResult> alone;
+  for (std::size_t l = 0; l < lanes.sp.size(); ++l) {
+    alone.push_back(simulate(*lanes.sp[l], *lanes.vp[l], lanes.settings));
+    // ok: the pack itself runs (a failing lane would send the whole pack back to the scalar path).
+    ASSERT_TRUE(alone.back().ok) << alone.back().status;
+  }
+  std::vector<double> bound(alone.size(), -1.0);  // 30x the one-ulp sensitivity, computed when needed
+  for (lanes::LaneIsa isa : lanes::supported_lane_isas()) {
+    SCOPED_TRACE(lanes::lane_isa_name(isa));
+    const std::vector<RunResult> packed = lanes::simulate_pack(lanes.sp, lanes.vp, lanes.settings, isa);
+    ASSERT_EQ(packed.size(), lanes.sp.size());
+    for (std::size_t l = 0; l < packed.size(); ++l) {
+      EXPECT_EQ(packed[l].status, alone[l].status);
+      const HistoryDifference d = history_difference(packed[l].history, alone[l].history);
+      if (d.relative <= 1e-12) continue;
+      if (bound[l] < 0.0)
+        bound[l] = 30.0 * one_ulp_sensitivity(*lanes.sp[l], *lanes.vp[l], lanes.settings, alone[l].history);
+      EXPECT_LE(d.relative, bound[l]) << "lane " << l << ": " << d.where;
+    }
   }
 }
 
-TEST(LanePack, Cases1To10EveryFixedStepIntegratorBitIdenticalToScalar) {
+// One derivative evaluation of the kernels against AtmosphericFlight's, for
+// eight sphere states spread over the US 1976 layers (-4 km to 84 km: the
+// pow and the exp forms of the pressure), latitudes, headings and attitudes,
+// at t = 0 and at t = 1000 s (Earth turned by 4.2 deg). Each component of
+// r', v', q', w' may differ by 1e-14 of its 3- or 4-vector's size (about 45
+// ulp: the roundings in which the two formulations differ, Bowring on
+// (cos, sin) pairs vs atan2/sin/cos, libmvec's pow vs glibc's) plus 4 times
+// the scalar derivative's own change for a one-ulp move of the position: the
+// geodetic height is a difference of Earth-radius-sized numbers, so its
+// rounding (~1e-9 m) reaches the density and the drag (measured: the
+// kernels' difference is 1.01 times that change at most). A formula error,
+// such as a dropped J2 term (1e-3 of g) or a wrong layer, is 1e-6 or more.
+TEST(LaneKernels, DerivativeEqualsTheScalarOneInEveryLayer) {
+  const double altitudes_m[8] = {-4000.0, 5000.0, 15000.0, 25000.0, 40000.0, 49000.0, 60000.0, 84000.0};
+  Lanes lanes = dispersed("atmos-09", "rk4", 0.01, 8);
+  for (int l = 0; l < 8; ++l) {
+    InitialConditions& ic = lanes.scenarios[static_cast<std::size_t>(l)].initial;
+    ic.position.h_m = altitudes_m[l];
+    ic.position.lat_rad = (-80.0 + 20.0 * l) * std::numbers::pi / 180.0;
+    ic.attitude_BN.yaw_rad = 0.7 * l;
+    ic.attitude_BN.roll_rad = 0.3 * l;
+    ic.w_B_rad_s = Vector3(0.01 * l, -0.02, 0.03);
+  }
+  for (lanes::LaneIsa isa : lanes::supported_lane_isas()) {
+    for (double t : {0.0, 1000.0}) {
+      SCOPED_TRACE(std::string(lanes::lane_isa_name(isa)) + " t = " + std::to_string(t));
+      const std::vector<State13> packed = lanes::pack_derivatives(lanes.sp, lanes.vp, lanes.settings, 1, isa, t);
+      for (int l = 0; l < 8; ++l) {
+        AtmosphericFlight f(*lanes.sp[static_cast<std::size_t>(l)], *lanes.vp[static_cast<std::size_t>(l)],
+                            lanes.settings);
+        State13 d;
+        const State13 x0 = f.initial_state();
+        f(t, x0, d);
+        // The scalar derivative's own change when the position moves by one
+        // ulp per component (the geodetic height, a difference of numbers of
+        // Earth-radius size, carries it into the density and the drag).
+        State13 ulp_change = State13::Zero();
+        for (int i = 0; i < 3; ++i) {
+          State13 x1 = x0, d1;
+          x1(i) = std::nextafter(x1(i), 1e300);
+          f(t, x1, d1);
+          ulp_change = ulp_change.cwiseMax((d1 - d).cwiseAbs());
+        }
+        for (auto [from, n] : {std::pair{0, 3}, {3, 3}, {6, 4}, {10, 3}}) {
+          const double scale = d.segment(from, n).norm();
+          for (int k = from; k < from + n; ++k) {
+            const double diff = std::abs(packed[static_cast<std::size_t>(l)](k) - d(k));
+            EXPECT_LE(diff, 1e-14 * scale + 4.0 * ulp_change(k))
+                << "lane " << l << " (h " << altitudes_m[l] << " m) component " << k << ": "
+                << packed[static_cast<std::size_t>(l)](k) << " vs " << d(k);
+          }
+        }
+      }
+    }
+  }
+}
+
+TEST(LanePack, Cases1To10EveryFixedStepIntegratorMatchScalarOnEveryIsa) {
   for (int c = 1; c <= 10; ++c) {
     const std::string id = (c < 10 ? "atmos-0" : "atmos-") + std::to_string(c);
     for (const char* integrator : {"euler", "rk2", "rk3", "rk4", "abm4"}) {
       SCOPED_TRACE(id + " " + integrator);
-      // 0.02 s: 1500 steps of the 30 s cases keeps the test short; the
-      // equality does not depend on the step.
-      const Lanes lanes = dispersed(id, integrator, 0.02, lanes::kDefaultLanes);
+      // 0.02 s: 1500 steps of the 30 s cases keeps the test short.
+      const Lanes lanes = dispersed(id, integrator, 0.02, 4);  // width 8: WidthsTwoAndEightAndTheCaseStep
       // The dispersion reached every lane.
       EXPECT_NE(lanes.scenarios[0].initial.v_EB_N_m_s, lanes.scenarios[1].initial.v_EB_N_m_s);
       expect_pack_equals_scalar(lanes);
@@ -272,15 +422,16 @@ TEST(LanePacks, PlanCoversEveryVariantOncePackingOnlyCompatibleOnes) {
   EXPECT_EQ(batch::plan_work_units(variants, all, catalog(), 1).size(), variants.size());
 }
 
-TEST(LanePacks, MonteCarloStoreIsTheSameWithAndWithoutLanes) {
+TEST(LanePacks, MonteCarloStoreMatchesTheScalarStore) {
   const fs::path d = fs::temp_directory_path() / ("sixdof_lanes_" + std::to_string(::getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
-  // rk4 and euler packs of case 9 and 2 plus adaptive dp54 variants (scalar),
+  // rk4 and euler packs of cases 9 and 6 plus adaptive dp54 variants (scalar),
   // 9 samples: packs of 4 and a remainder alone; one sample fails (below the
-  // 1000 m table's range, which starts at sea level).
+  // 1000 m table's range, which starts at sea level). The table sends the
+  // atmosphere through the per-lane scalar call of the pack.
   const std::string text = R"(name = "lanes"
-cases = ["atmos-09", "atmos-02"]
+cases = ["atmos-09", "atmos-06"]
 [grid]
 integrator = ["rk4", "euler", "dp54"]
 step_s = [0.05]
@@ -307,18 +458,27 @@ sigma = 0.001
   batch::BatchOptions with, without;
   with.quiet = without.quiet = true;
   with.threads = without.threads = 2;
+  with.lanes = 4;
   without.lanes = 1;
   const batch::BatchReport a = batch::run_batch(spec, catalog(), SIXDOF_TEST_DATA_DIR, d / "lanes.h5", with);
   const batch::BatchReport b = batch::run_batch(spec, catalog(), SIXDOF_TEST_DATA_DIR, d / "scalar.h5", without);
   EXPECT_GT(a.failed, 0u);  // the failure path is part of what is compared
   EXPECT_LT(a.failed, a.variants);
   EXPECT_EQ(a.failed, b.failed);
-  // (rk4, euler) x (case 9, case 2) x 2 packs of 4 lanes; dp54, the remainders
+  // (rk4, euler) x (case 9, case 6) x 2 packs of 4 lanes; dp54, the remainders
   // and the first variant of each case (run first for the store layout) alone.
   EXPECT_EQ(a.in_lane_packs, 32u);
   EXPECT_EQ(b.in_lane_packs, 0u);
-  std::string diff;
-  EXPECT_TRUE(batch::results_equal(d / "lanes.h5", d / "scalar.h5", &diff)) << diff;
+  // The same statuses and messages; every history within the lane contract.
+  const auto va = batch::read_variants(d / "lanes.h5"), vb = batch::read_variants(d / "scalar.h5");
+  ASSERT_EQ(va.size(), vb.size());
+  for (std::size_t i = 0; i < va.size(); ++i) {
+    EXPECT_EQ(va[i].status, vb[i].status) << "variant " << i;
+    EXPECT_EQ(va[i].message, vb[i].message) << "variant " << i;
+    const HistoryDifference h =
+        history_difference(batch::read_variant_history(d / "lanes.h5", i), batch::read_variant_history(d / "scalar.h5", i));
+    EXPECT_LE(h.relative, 1e-12) << "variant " << i << ": " << h.where;
+  }
   fs::remove_all(d);
 }
 

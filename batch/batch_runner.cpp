@@ -39,14 +39,15 @@ struct Finished {
   RunResult result;
 };
 
+// lanes: an eligible variant runs through the lane kernels (run_alone).
 Finished run_one(const sweeps::VariantSpec& spec, const sweeps::Variant& v, const reference::Catalog& catalog,
-                 const fs::path& data_dir) {
+                 const fs::path& data_dir, bool lanes) {
   Finished f;
   f.index = v.index;
   // No exception crosses the task boundary: any failure is the variant's status.
   try {
     auto [scenario, settings] = sweeps::materialize(spec, v, catalog.find(v.case_id), data_dir);
-    f.result = run_scenario(scenario, settings, data_dir);
+    f.result = run_alone(scenario, settings, data_dir, lanes);
   } catch (const std::exception& e) {
     f.result.ok = false;
     f.result.status = e.what();
@@ -119,6 +120,10 @@ double percentile(std::vector<double>& sorted, double p) {
 BatchReport run_batch(const sweeps::VariantSpec& spec, const reference::Catalog& catalog, const fs::path& data_dir,
                       const fs::path& store_file, const BatchOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
+  // Lanes: packs of options.lanes, and the eligible variants that run alone
+  // through the same kernels (lane_packs.hpp); off with --no-lanes (lanes 1)
+  // and with stop_outside_tables (the packs have no per-lane excursion slot).
+  const bool lanes_on = options.lanes >= 2 && !spec.stop_outside_tables;
   std::vector<sweeps::Variant> variants = sweeps::expand(spec);
   if (options.sample) {
     if (*options.sample < 0 || *options.sample >= spec.samples)
@@ -152,7 +157,7 @@ BatchReport run_batch(const sweeps::VariantSpec& spec, const reference::Catalog&
       const auto first = std::find_if(variants.begin(), variants.end(),
                                       [&](const sweeps::Variant& v) { return v.case_id == id; });
       if (first == variants.end()) continue;
-      Finished f = run_one(spec, *first, catalog, data_dir);
+      Finished f = run_one(spec, *first, catalog, data_dir, lanes_on);
       const Scenario& s = catalog.find(id);
       // A case whose models cannot even be loaded records no signals: its
       // variants are stored with their status and message only, and the
@@ -238,7 +243,7 @@ BatchReport run_batch(const sweeps::VariantSpec& spec, const reference::Catalog&
     for (std::size_t j = 0; j < unit.size(); ++j) {
       const sweeps::Variant& v = variants[unit[j]];
       auto f = std::make_shared<Finished>(pack ? Finished{v.index, std::move((*pack)[j])}
-                                               : run_one(spec, v, catalog, data_dir));
+                                               : run_one(spec, v, catalog, data_dir, lanes_on));
       queue.push(std::move(f));
     }
   };
@@ -247,7 +252,7 @@ BatchReport run_batch(const sweeps::VariantSpec& spec, const reference::Catalog&
     // they run on the scalar path.
     options.partition->run(*store, pending, [&](std::size_t i) { run_unit({i}); });
   } else {
-    const std::vector<std::vector<std::size_t>> units = plan_work_units(variants, pending, catalog, spec.stop_outside_tables ? 0 : options.lanes);
+    const std::vector<std::vector<std::size_t>> units = plan_work_units(variants, pending, catalog, lanes_on ? options.lanes : 0);
     tbb::parallel_for(std::size_t{0}, units.size(), [&](std::size_t k) { run_unit(units[k]); });
   }
   queue.push(nullptr);

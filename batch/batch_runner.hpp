@@ -40,7 +40,8 @@ struct BatchOptions {
   bool resume = false;          // complete an interrupted store instead of starting over
   std::optional<long> sample;   // run only this Monte-Carlo sample (all grid points)
   // Lane-pack width for eligible variants (batch/lane_packs.hpp); 1: every
-  // variant alone on the scalar path (--no-lanes). The store is the same.
+  // variant alone on the scalar path (--no-lanes), which agrees with the
+  // lane store to the lane contract (1e-12), not bit for bit.
   int lanes = lanes::kDefaultLanes;
   std::string sixdof_version = "?";
   std::string git_revision = "?";

@@ -48,6 +48,14 @@ std::vector<std::vector<std::size_t>> plan_work_units(const std::vector<sweeps::
   return units;
 }
 
+RunResult run_alone(const Scenario& scenario, const RunSettings& requested, const std::filesystem::path& data_dir,
+                    bool lanes) {
+  const RunSettings settings = resolved_settings(scenario, requested);
+  if (!lanes || !lanes::lane_eligible(scenario, settings)) return run_scenario(scenario, settings, data_dir);
+  const Vehicle vehicle = load_vehicle(scenario, data_dir, settings.stop_outside_tables);
+  return lanes::simulate_alone(scenario, vehicle, settings);
+}
+
 std::optional<std::vector<RunResult>> run_lane_pack(const sweeps::VariantSpec& spec,
                                                     const std::vector<sweeps::Variant>& variants,
                                                     const std::vector<std::size_t>& unit,

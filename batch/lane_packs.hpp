@@ -1,9 +1,13 @@
 // Lane packs in a batch: the pending variants that may run in lockstep on the
-// lane path (core/lanes/atmospheric_pack.hpp) are grouped into packs of W;
-// the rest (adaptive integrators, aircraft, orbital and rocket cases,
-// recording lags, the remainder of a group) run alone on the scalar path.
-// The results are bit-identical either way, so the store does not depend on
-// the grouping (tested with results_equal).
+// lane path (core/lanes/atmospheric_pack.hpp) are grouped into packs of W.
+// With lanes on, an eligible variant that runs alone (the remainder of a
+// group, the first variant of a case, a variant handed out singly under MPI
+// or left for --resume) goes through the same lane kernels
+// (lanes::simulate_alone), so its bits are the ones a pack gives and the
+// store does not depend on the grouping (tested with results_equal). The
+// rest (adaptive integrators, aircraft, orbital and rocket cases, recording
+// lags, and every variant with lanes off) run on the scalar path; lanes on
+// and off agree to the lane contract (1e-12).
 #pragma once
 #include <cstddef>
 #include <filesystem>
@@ -26,6 +30,11 @@ namespace sixdof::batch {
 std::vector<std::vector<std::size_t>> plan_work_units(const std::vector<sweeps::Variant>& variants,
                                                       const std::vector<std::size_t>& indices,
                                                       const reference::Catalog& catalog, int lanes);
+
+// Runs one variant's scenario alone: through the lane kernels when lanes is
+// true and it is eligible, else run_scenario. Throws what they throw.
+RunResult run_alone(const Scenario& scenario, const RunSettings& settings, const std::filesystem::path& data_dir,
+                    bool lanes);
 
 // Runs a pack from plan_work_units: one RunResult per variant of the unit, in
 // its order. nullopt when the pack cannot run as one (a variant does not

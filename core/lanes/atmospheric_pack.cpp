@@ -10,27 +10,31 @@
 namespace sixdof::lanes {
 namespace {
 
-std::vector<RunResult> scalar_runs(std::span<const Scenario* const> scenarios,
-                                   std::span<const Vehicle* const> vehicles, const RunSettings& settings) {
-  std::vector<RunResult> out;
-  for (std::size_t l = 0; l < scenarios.size(); ++l) out.push_back(simulate(*scenarios[l], *vehicles[l], settings));
+// The pack's run; ok = false (with the first failure's status for every
+// lane) if any lane failed.
+template <int W>
+std::vector<RunResult> run_lanes(std::span<const Scenario* const> scenarios, std::span<const Vehicle* const> vehicles,
+                                 const RunSettings& settings, LaneIsa isa) {
+  AtmosphericPack<W> pack(scenarios, vehicles, settings, isa);
+  const Scenario& s = *scenarios.front();
+  const RunResult r = run_flight(pack, s.duration_s, s.record_interval_s, settings, TimeHistory{});
+  std::vector<RunResult> out(W);
+  for (int l = 0; l < W; ++l) {
+    out[static_cast<std::size_t>(l)].history = std::move(pack.histories()[static_cast<std::size_t>(l)]);
+    out[static_cast<std::size_t>(l)].ok = r.ok;
+    out[static_cast<std::size_t>(l)].status = r.status;
+  }
   return out;
 }
 
 template <int W>
 std::vector<RunResult> run_pack(std::span<const Scenario* const> scenarios, std::span<const Vehicle* const> vehicles,
                                 const RunSettings& settings, LaneIsa isa) {
-  AtmosphericPack<W> pack(scenarios, vehicles, settings, isa);
-  const Scenario& s = *scenarios.front();
-  const RunResult r = run_flight(pack, s.duration_s, s.record_interval_s, settings, TimeHistory{});
-  // A failure belongs to one lane; the scalar runs give each lane its own
-  // status and partial history.
-  if (!r.ok) return scalar_runs(scenarios, vehicles, settings);
-  std::vector<RunResult> out(W);
-  for (int l = 0; l < W; ++l) {
-    out[static_cast<std::size_t>(l)].history = std::move(pack.histories()[static_cast<std::size_t>(l)]);
-    out[static_cast<std::size_t>(l)].status = r.status;
-  }
+  std::vector<RunResult> out = run_lanes<W>(scenarios, vehicles, settings, isa);
+  if (out.front().ok) return out;
+  // A failure belongs to one lane: each lane again alone gives it its own
+  // status and partial history, with the same bits as in the pack.
+  for (std::size_t l = 0; l < out.size(); ++l) out[l] = simulate_alone(*scenarios[l], *vehicles[l], settings, isa);
   return out;
 }
 
@@ -141,8 +145,20 @@ std::vector<RunResult> simulate_pack(std::span<const Scenario* const> scenarios,
     case 2: return run_pack<2>(scenarios, vehicles, settings, isa);
     case 4: return run_pack<4>(scenarios, vehicles, settings, isa);
     case 8: return run_pack<8>(scenarios, vehicles, settings, isa);
-    default: return scalar_runs(scenarios, vehicles, settings);
+    default: {
+      std::vector<RunResult> out;
+      for (std::size_t l = 0; l < scenarios.size(); ++l)
+        out.push_back(simulate_alone(*scenarios[l], *vehicles[l], settings, isa));
+      return out;
+    }
   }
+}
+
+RunResult simulate_alone(const Scenario& scenario, const Vehicle& vehicle, const RunSettings& settings, LaneIsa isa) {
+  const Scenario* s[2] = {&scenario, &scenario};
+  const Vehicle* v[2] = {&vehicle, &vehicle};
+  check_pack(s, v, settings);
+  return std::move(run_lanes<2>(s, v, settings, isa).front());
 }
 
 std::vector<State13> pack_derivatives(std::span<const Scenario* const> scenarios,

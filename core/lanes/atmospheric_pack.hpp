@@ -45,14 +45,22 @@ bool lane_compatible(const Scenario& a, const Scenario& b);
 
 // Runs the pack (scenarios[l] with vehicles[l], one settings for all, the
 // step already resolved: settings.step_from_scenario is ignored) and returns
-// one RunResult per lane, equal to simulate(*scenarios[l], *vehicles[l],
-// settings). If any lane fails, or the width is not supported, every lane is
-// run again alone on the scalar path, so statuses and partial histories are
-// exactly the scalar ones. Throws what simulate() throws for bad settings.
-// isa: the lane kernels' instruction set (default: the widest this CPU has).
+// one RunResult per lane, within the contract above of simulate(*scenarios[l],
+// *vehicles[l], settings) and bit-identical to simulate_alone of the lane.
+// If any lane fails, or the width is not supported, every lane is run again
+// with simulate_alone, so each gets its own status and partial history.
+// Throws what simulate() throws for bad settings. isa: the lane kernels'
+// instruction set (default: the widest this CPU has).
 std::vector<RunResult> simulate_pack(std::span<const Scenario* const> scenarios,
                                      std::span<const Vehicle* const> vehicles, const RunSettings& settings,
                                      LaneIsa isa = best_lane_isa());
+
+// One variant through the lane kernels (a pack of two copies of it): the
+// bits it gets in any pack of the same ISA, for the variants of a batch that
+// run alone (batch/lane_packs.hpp), so that the grouping does not change the
+// store.
+RunResult simulate_alone(const Scenario& scenario, const Vehicle& vehicle, const RunSettings& settings,
+                         LaneIsa isa = best_lane_isa());
 
 // Evaluates the pack's derivative n times at the lanes' initial states (at
 // time t_s: the Earth's rotation angle) and returns the last result (for the benchmark: the cost of one lane-batched

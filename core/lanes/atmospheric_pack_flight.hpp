@@ -54,14 +54,16 @@ class AtmosphericPack {
   void operator()(double t, const State& x, State& dxdt) {
     // R_EI as rotation_z_passive computes it, once for the pack.
     const double angle_rad = env_.omega_rad_s * t;
-    if (!kernels_.environment(env_, std::cos(angle_rad), std::sin(angle_rad), x.data(), s_)) {
-      for (int l = 0; l < W; ++l) {  // tables, above 86 km, or out of range (throws here as the scalar path does)
-        const AtmosphereState a = atmosphere_.at(s_.h_m[l]);
-        s_.density_kg_m3[l] = a.density_kg_m3;
-        s_.speed_of_sound_m_s[l] = a.speed_of_sound_m_s;
-      }
-      kernels_.air_data(env_, x.data(), s_);
+    kernels_.environment(env_, std::cos(angle_rad), std::sin(angle_rad), x.data(), s_);
+    for (int l = 0; l < W; ++l) {
+      const double h = s_.h_m[l];
+      if (env_.atmosphere_equations && h >= env_.min_altitude_m && h <= env_.max_altitude_m) continue;
+      // Tables, above 86 km, or out of range (throws here as the scalar path does).
+      const AtmosphereState a = atmosphere_.at(h);
+      s_.density_kg_m3[l] = a.density_kg_m3;
+      s_.speed_of_sound_m_s[l] = a.speed_of_sound_m_s;
     }
+    kernels_.air_data(env_, x.data(), s_);
     double* ws = aero_ws_.data();
     for (int l = 0; l < W; ++l) {
       const CoefficientAero& aero = flights_[static_cast<std::size_t>(l)].vehicle().aero;

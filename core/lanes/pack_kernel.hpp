@@ -16,15 +16,19 @@
 // So a lane is not bit-identical to the scalar run: it agrees to rounding
 // (tests/lanes/: 1e-12 relative, and for the tumbling brick, whose scalar
 // run itself amplifies a 1-ulp change of its initial state, a bound derived
-// from that amplification).
+// from that amplification). Every operation is lane by lane and libmvec is
+// called at the ISA's full width with padding, so a lane's bits do not
+// depend on the pack's width or on the other lanes: a variant gets the same
+// result in any pack of one ISA (what makes a batch store independent of
+// how its variants were grouped, batch/lane_packs.hpp).
 //
 // ISA dispatch: the kernels are compiled three times (pack_kernel_sse2.cpp,
 // _avx2.cpp, _avx512.cpp), each in its own namespace; kernels() picks the
 // widest the CPU supports (__builtin_cpu_supports) unless told otherwise. No
 // FMA contraction (-ffp-contract=off), and sqrt and division are correctly
-// rounded in every ISA, so the three give the same bits except through
-// libmvec's pow/exp, whose SSE2, AVX2 and AVX-512 variants may differ by an
-// ulp.
+// rounded in every ISA, so the three differ only through libmvec's pow/exp,
+// whose SSE2, AVX2 and AVX-512 variants differ in the last bit for some
+// arguments (measured: the histories of the three ISAs are not identical).
 #pragma once
 #include <string>
 #include <vector>
@@ -46,8 +50,8 @@ struct PackEnvironment {
   double wind_N_m_s[3] = {0.0, 0.0, 0.0};
   double wind_east_at_msl_m_s = 0.0, wind_east_per_m_1_s = 0.0;
   // Atmosphere: true when it is the US 1976 equations (either sea-level set)
-  // and so computable here below 86 km; false (tables, or above 86 km): the
-  // driver calls Atmosphere::at per lane.
+  // and so computable here in -5..86 km; false (tables): the driver calls
+  // Atmosphere::at per lane, as it does above 86 km and out of range.
   bool atmosphere_equations = false;
   double layer_H_m[7] = {}, layer_L_K_m[7] = {}, layer_T_K[7] = {}, layer_p_Pa[7] = {};
   double gmr_K_m = 0.0, M0_kg_kmol = 0.0, Rstar_J_kmolK = 0.0, gamma = 0.0, R0_m = 0.0;
@@ -77,11 +81,11 @@ struct PackScratch {
 // x and dxdt: W x 13 column-major (element (lane l, component k) at k*W + l),
 // components as in eom/rigid_body.hpp.
 struct KernelFunctions {
-  // Everything up to the geometric height, gravitation and NED velocity; then,
-  // if the atmosphere is computable here for every lane, the atmosphere and
-  // air_data too (returns true). false: the driver fills density and speed of
-  // sound per lane and calls air_data.
-  bool (*environment)(const PackEnvironment&, double cos_wt, double sin_wt, const double* x, PackScratch&);
+  // Everything up to the geometric height, gravitation, NED velocity, and
+  // with atmosphere_equations the atmosphere of every lane in -5..86 km (the
+  // driver fills the other lanes with Atmosphere::at, lane by lane, so a
+  // lane's values never depend on the others').
+  void (*environment)(const PackEnvironment&, double cos_wt, double sin_wt, const double* x, PackScratch&);
   void (*air_data)(const PackEnvironment&, const double* x, PackScratch&);
   // Loads from the coefficients, moment transfer, rigid-body equations.
   void (*derivative)(const PackVehicles&, const PackScratch&, const double* x, double* dxdt);

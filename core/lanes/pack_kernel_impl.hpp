@@ -145,7 +145,7 @@ void air_data(const PackEnvironment& e, const double* x, PackScratch& s) {
 
 // observe_environment up to the atmosphere, and gravitation.
 template <int W>
-bool environment(const PackEnvironment& e, double c, double sn, const double* x, PackScratch& s) {
+void environment(const PackEnvironment& e, double c, double sn, const double* x, PackScratch& s) {
   const V3<W> r_I = load3<W>(x, 0), v_I = load3<W>(x, 3);
   // R_EI = rotation_z_passive(omega t) = [c s 0; -s c 0; 0 0 1].
   const V3<W> r_E{c * r_I.x + sn * r_I.y, c * r_I.y - sn * r_I.x, r_I.z};
@@ -231,11 +231,8 @@ bool environment(const PackEnvironment& e, double c, double sn, const double* x,
   // R_IE = R_EI^T.
   store3(V3<W>{c * g_E.x - sn * g_E.y, sn * g_E.x + c * g_E.y, g_E.z}, s.g_I);
 
-  if (!e.atmosphere_equations) return false;
-  if (!all(h >= Pack<W>::splat(e.min_altitude_m) && h <= Pack<W>::splat(e.max_altitude_m))) return false;
-  atmosphere_equations<W>(e, h, s);
-  air_data<W>(e, x, s);
-  return true;
+  // Lanes outside -5..86 km get values here that the driver replaces.
+  if (e.atmosphere_equations) atmosphere_equations<W>(e, h, s);
 }
 
 // CoefficientAero::loads_from_outputs, AtmosphericFlight::complete, rigid_body_derivative.

@@ -102,107 +102,84 @@ inline Mask<W> operator&&(Mask<W> a, Mask<W> b) { return {a.m & b.m}; }
 // m ? a : b lane by lane.
 template <int W>
 inline Pack<W> select(Mask<W> m, Pack<W> a, Pack<W> b) { return {m.m ? a.v : b.v}; }
-template <int W>
-inline bool all(Mask<W> m) {
-  for (int i = 0; i < W; ++i)
-    if (!m.m[i]) return false;
-  return true;
-}
-template <int W>
-inline bool any(Mask<W> m) {
-  for (int i = 0; i < W; ++i)
-    if (m.m[i]) return true;
-  return false;
+// The widest native vector of the target, in doubles.
+#if defined(__AVX512F__)
+inline constexpr int kNativeWidth = 8;
+#elif defined(__AVX2__)
+inline constexpr int kNativeWidth = 4;
+#else
+inline constexpr int kNativeWidth = 2;
+#endif
+
+// Applies f(x, y), a native vector function of kNativeWidth doubles (one of
+// f8 / f4 / f2, the one of this target), to a and b in chunks of that width.
+// A narrower pack is padded with pad_value: a lane's result is then the same
+// whatever the pack's width, so a variant gets the same bits in a pack of 8
+// as alone (batch/lane_packs.hpp relies on it).
+template <int W, class F8, class F4, class F2>
+inline Pack<W> native_chunks(Pack<W> a, Pack<W> b, double pad_value, F8 f8, F4 f4, F2 f2) {
+  constexpr int N = kNativeWidth;
+  constexpr int padded = W < N ? N : W;
+  double x[padded], y[padded], z[padded];
+  for (int i = 0; i < padded; ++i) x[i] = y[i] = pad_value;
+  a.store(x);
+  b.store(y);
+  for (int i = 0; i < padded; i += N) {
+#if defined(__AVX512F__)
+    const __m512d r = f8(_mm512_loadu_pd(x + i), _mm512_loadu_pd(y + i));
+    _mm512_storeu_pd(z + i, r);
+    (void)f4;
+    (void)f2;
+#elif defined(__AVX2__)
+    const __m256d r = f4(_mm256_loadu_pd(x + i), _mm256_loadu_pd(y + i));
+    _mm256_storeu_pd(z + i, r);
+    (void)f8;
+    (void)f2;
+#else
+    const __m128d r = f2(_mm_loadu_pd(x + i), _mm_loadu_pd(y + i));
+    _mm_storeu_pd(z + i, r);
+    (void)f8;
+    (void)f4;
+#endif
+  }
+  return Pack<W>::load(z);
 }
 
-// Applies f8 / f4 / f2 (native vector functions of 8, 4, 2 doubles) to a over
-// chunks of the widest native width the target has that divides W.
-template <int W, class F8, class F4, class F2>
-inline Pack<W> native_chunks(Pack<W> a, Pack<W> b, F8 f8, F4 f4, F2 f2) {
-  Pack<W> r;
 #if defined(__AVX512F__)
-  if constexpr (W % 8 == 0) {
-    for (int i = 0; i < W; i += 8) {
-      __m512d x, y;
-      __builtin_memcpy(&x, reinterpret_cast<const double*>(&a.v) + i, sizeof x);
-      __builtin_memcpy(&y, reinterpret_cast<const double*>(&b.v) + i, sizeof y);
-      const __m512d z = f8(x, y);
-      __builtin_memcpy(reinterpret_cast<double*>(&r.v) + i, &z, sizeof z);
-    }
-    return r;
-  }
+#define SIXDOF_NATIVE_2(f8) [](__m512d x, __m512d y) { return f8(x, y); }
+#define SIXDOF_NATIVE_1(f8) [](__m512d x, __m512d) { return f8(x); }
+#else
+#define SIXDOF_NATIVE_2(f8) [](auto x, auto) { return x; }
+#define SIXDOF_NATIVE_1(f8) [](auto x, auto) { return x; }
 #endif
 #if defined(__AVX2__)
-  if constexpr (W % 4 == 0) {
-    for (int i = 0; i < W; i += 4) {
-      __m256d x, y;
-      __builtin_memcpy(&x, reinterpret_cast<const double*>(&a.v) + i, sizeof x);
-      __builtin_memcpy(&y, reinterpret_cast<const double*>(&b.v) + i, sizeof y);
-      const __m256d z = f4(x, y);
-      __builtin_memcpy(reinterpret_cast<double*>(&r.v) + i, &z, sizeof z);
-    }
-    return r;
-  }
+#define SIXDOF_NATIVE4_2(f4) [](__m256d x, __m256d y) { return f4(x, y); }
+#define SIXDOF_NATIVE4_1(f4) [](__m256d x, __m256d) { return f4(x); }
+#else
+#define SIXDOF_NATIVE4_2(f4) [](auto x, auto) { return x; }
+#define SIXDOF_NATIVE4_1(f4) [](auto x, auto) { return x; }
 #endif
-  for (int i = 0; i < W; i += 2) {
-    __m128d x, y;
-    __builtin_memcpy(&x, reinterpret_cast<const double*>(&a.v) + i, sizeof x);
-    __builtin_memcpy(&y, reinterpret_cast<const double*>(&b.v) + i, sizeof y);
-    const __m128d z = f2(x, y);
-    __builtin_memcpy(reinterpret_cast<double*>(&r.v) + i, &z, sizeof z);
-  }
-  (void)f8;
-  (void)f4;
-  return r;
-}
 
+// The correctly rounded square root (the same bits at every width and ISA).
 template <int W>
 inline Pack<W> sqrt(Pack<W> a) {
-  return native_chunks(
-      a, a,
-#if defined(__AVX512F__)
-      [](__m512d x, __m512d) { return _mm512_sqrt_pd(x); },
-#else
-      [](auto x, auto) { return x; },
-#endif
-#if defined(__AVX2__)
-      [](__m256d x, __m256d) { return _mm256_sqrt_pd(x); },
-#else
-      [](auto x, auto) { return x; },
-#endif
-      [](__m128d x, __m128d) { return _mm_sqrt_pd(x); });
+  return native_chunks(a, a, 1.0, SIXDOF_NATIVE_1(_mm512_sqrt_pd), SIXDOF_NATIVE4_1(_mm256_sqrt_pd),
+                       [](__m128d x, __m128d) { return _mm_sqrt_pd(x); });
 }
 
+// glibc libmvec, <= 1 ulp (glibc's documented bound for these variants).
 template <int W>
 inline Pack<W> pow(Pack<W> a, Pack<W> b) {
-  return native_chunks(
-      a, b,
-#if defined(__AVX512F__)
-      [](__m512d x, __m512d y) { return _ZGVeN8vv_pow(x, y); },
-#else
-      [](auto x, auto) { return x; },
-#endif
-#if defined(__AVX2__)
-      [](__m256d x, __m256d y) { return _ZGVdN4vv_pow(x, y); },
-#else
-      [](auto x, auto) { return x; },
-#endif
-      [](__m128d x, __m128d y) { return _ZGVbN2vv_pow(x, y); });
+  return native_chunks(a, b, 1.0, SIXDOF_NATIVE_2(_ZGVeN8vv_pow), SIXDOF_NATIVE4_2(_ZGVdN4vv_pow),
+                       [](__m128d x, __m128d y) { return _ZGVbN2vv_pow(x, y); });
 }
 
 template <int W>
 inline Pack<W> exp(Pack<W> a) {
-  return native_chunks(
-      a, a,
-#if defined(__AVX512F__)
-      [](__m512d x, __m512d) { return _ZGVeN8v_exp(x); },
-#else
-      [](auto x, auto) { return x; },
-#endif
-#if defined(__AVX2__)
-      [](__m256d x, __m256d) { return _ZGVdN4v_exp(x); },
-#else
-      [](auto x, auto) { return x; },
-#endif
-      [](__m128d x, __m128d) { return _ZGVbN2v_exp(x); });
+  return native_chunks(a, a, 0.0, SIXDOF_NATIVE_1(_ZGVeN8v_exp), SIXDOF_NATIVE4_1(_ZGVdN4v_exp),
+                       [](__m128d x, __m128d) { return _ZGVbN2v_exp(x); });
 }
+#undef SIXDOF_NATIVE_1
+#undef SIXDOF_NATIVE_2
+#undef SIXDOF_NATIVE4_1
+#undef SIXDOF_NATIVE4_2

@@ -63,12 +63,14 @@ inline std::string state_component_name(int i) {
 
 // "state component v_EB_I.z became NaN" for the first non-finite component of
 // x, or "" when x is finite.
+// A lane pack's state is W x 13 (column k = component k of every lane,
+// core/lanes/): the component of coefficient i is then i / rows.
 template <class X>
 std::string non_finite_component(const X& x, const char* what, const char* verb) {
   for (int i = 0; i < x.size(); ++i)
     if (!std::isfinite(x(i)))
-      return std::string(what) + " " + state_component_name(i) + " " + verb + " " +
-             (std::isnan(x(i)) ? "NaN" : x(i) > 0 ? "+Inf" : "-Inf");
+      return std::string(what) + " " + state_component_name(X::ColsAtCompileTime == 1 ? i : i / x.rows()) + " " +
+             verb + " " + (std::isnan(x(i)) ? "NaN" : x(i) > 0 ? "+Inf" : "-Inf");
   return {};
 }
 

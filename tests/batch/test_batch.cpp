@@ -272,10 +272,11 @@ TEST(Batch, RecordingLagShiftsTheRecordByItsFrames) {
 
 TEST(Batch, KilledMidwayThenResumedEqualsUninterrupted) {
   const fs::path d = temp_dir("kill");
-  // Big enough (about 3 s of integration on the 2-core CI machine) that the
-  // first progress line (after 1 s) comes well before the end.
+  // Big enough (about 3 s of integration with lane packs on the 2-core CI
+  // machine; the step, not the sample count, sets the work, so the store
+  // stays small) that the first progress line (after 1 s) comes well before the end.
   const int samples = 1500;
-  const fs::path spec = write_file(d, "mc.toml", mc_spec(samples, "0.02"));
+  const fs::path spec = write_file(d, "mc.toml", mc_spec(samples, "0.005"));
   const std::string out = (d / "killed.h5").string();
   std::vector<std::string> args{SIXDOF_BINARY, "mc", spec.string(), "-o", out, "--threads", "2",
                                 "--data", SIXDOF_TEST_DATA_DIR, "--cases", SIXDOF_TEST_CASES_DIR};

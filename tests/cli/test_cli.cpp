@@ -9,6 +9,7 @@
 #include <fstream>
 #include <string>
 
+#include "../support/history_difference.hpp"
 #include "../support/shell.hpp"
 #include "batch/batch_store.hpp"
 #include "outputs/hdf5_store.hpp"
@@ -154,7 +155,7 @@ TEST(Cli, TrimPrintsTheThreeDefinitionsAndSimFivesPitch) {
   EXPECT_NE(bad.output.find("not an aircraft case"), std::string::npos) << bad.output;
 }
 
-TEST(Cli, McRunsLanePacksByDefaultAndNoLanesGivesTheSameStore) {
+TEST(Cli, McRunsLanePacksByDefaultAndNoLanesAgreesToTheLaneContract) {
   const fs::path d = fresh_dir("lanes");
   fs::create_directories(d);
   std::ofstream(d / "s.toml") << "name = \"cli-lanes\"\ncases = [\"atmos-09\"]\n[grid]\nintegrator = [\"rk4\"]\n"
@@ -165,10 +166,13 @@ TEST(Cli, McRunsLanePacksByDefaultAndNoLanesGivesTheSameStore) {
       run_cli("mc " + (d / "s.toml").string() + " -q --no-lanes " + kData + " -o " + (d / "b.h5").string());
   EXPECT_EQ(a.exit_code, 0) << a.output;
   EXPECT_EQ(b.exit_code, 0) << b.output;
-  // Sample 0 runs first (it fixes the store layout); samples 1-8 make two packs of 4.
+  // Sample 0 runs first (it fixes the store layout); samples 1-8 make one pack of 8.
   EXPECT_NE(a.output.find("8 in lane packs"), std::string::npos) << a.output;
   EXPECT_NE(b.output.find("0 in lane packs"), std::string::npos) << b.output;
-  std::string diff;
-  EXPECT_TRUE(sixdof::batch::results_equal(d / "a.h5", d / "b.h5", &diff)) << diff;
+  for (std::size_t v = 0; v < 9; ++v) {
+    const sixdof::test::HistoryDifference h = sixdof::test::history_difference(
+        sixdof::batch::read_variant_history(d / "a.h5", v), sixdof::batch::read_variant_history(d / "b.h5", v));
+    EXPECT_LE(h.relative, 1e-12) << "variant " << v << ": " << h.where;
+  }
   fs::remove_all(d);
 }

@@ -525,7 +525,9 @@ TEST(IcCommand, MonteCarloSampleStartsTheSameRunAsTheBatch) {
   ASSERT_EQ(o.exit_code, 0) << o.output;
   o = run_cli("run atmos-09 -q --ic " + d + "/s3.ic.toml -o " + d + "/run " + kDataOpt);
   ASSERT_EQ(o.exit_code, 0) << o.output;
-  o = run_cli("mc " + d + "/mc.toml -q -o " + d + "/mc.h5 " + kDataOpt);
+  // --no-lanes: the batch's scalar path, which `run` also takes; with lane
+  // packs the sample agrees to the lane contract (1e-12, tests/lanes/), not bit for bit.
+  o = run_cli("mc " + d + "/mc.toml -q --no-lanes -o " + d + "/mc.h5 " + kDataOpt);
   ASSERT_EQ(o.exit_code, 0) << o.output;
   o = run_cli("export " + d + "/mc.h5 --variant 3 -o " + d + "/v3.csv");
   ASSERT_EQ(o.exit_code, 0) << o.output;

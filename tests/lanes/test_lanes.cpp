@@ -33,6 +33,7 @@
 #include "reference/catalog.hpp"
 #include "sweeps/variant_spec.hpp"
 #include "tests/support/catalog.hpp"
+#include "tests/support/history_difference.hpp"
 
 using namespace sixdof;
 namespace fs = std::filesystem;
@@ -40,6 +41,8 @@ namespace fs = std::filesystem;
 namespace {
 
 using sixdof::test::catalog;
+using sixdof::test::history_difference;
+using sixdof::test::HistoryDifference;
 
 // Equal bit patterns (so NaN == NaN and +0 != -0 are judged as stored).
 bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
@@ -56,58 +59,6 @@ bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == s
                                              << a.columns[k][i] << " vs " << b.columns[k][i];
   }
   return ::testing::AssertionSuccess();
-}
-
-// The vector a NESC signal is a component of ("eiPosition_ft" of
-// "eiPosition_ft_X"), or the signal itself.
-std::string vector_of(const std::string& name) {
-  if (name == "latitude_deg" || name == "longitude_deg") return "geodetic position angle";
-  const std::size_t u = name.rfind('_');
-  if (u == std::string::npos) return name;
-  static const std::set<std::string> kComponents{"X", "Y", "Z", "Roll", "Pitch", "Yaw", "L", "M", "N"};
-  return kComponents.count(name.substr(u + 1)) ? name.substr(0, u) : name;
-}
-
-// Worst difference of a lane's history from the scalar one, relative to the
-// scale of what each signal measures: the largest magnitude over the run of
-// any component of its vector (a component that is zero but for rounding,
-// such as the north position of an equatorial flight, is judged against the
-// vector's size, not against its own rounding noise). Names and times must
-// match exactly.
-struct HistoryDifference {
-  double relative = 0.0;
-  std::string where;
-};
-HistoryDifference history_difference(const TimeHistory& a, const TimeHistory& b) {
-  HistoryDifference d;
-  if (a.names != b.names || a.time_s != b.time_s || a.columns.size() != b.columns.size()) {
-    d.relative = std::numeric_limits<double>::infinity();
-    d.where = "signal names, record times or column counts differ";
-    return d;
-  }
-  std::map<std::string, double> scales;
-  // Latitude and longitude locate the position: their scale is the angle
-  // whose arc is the Earth's radius (1 rad), as the position vector's is that radius.
-  scales["geodetic position angle"] = 180.0 / std::numbers::pi;
-  for (std::size_t k = 0; k < b.columns.size(); ++k)
-    for (double v : b.columns[k]) scales[vector_of(b.names[k])] = std::max(scales[vector_of(b.names[k])], std::abs(v));
-  for (std::size_t k = 0; k < a.columns.size(); ++k) {
-    const double scale = scales[vector_of(b.names[k])];
-    for (std::size_t i = 0; i < a.columns[k].size(); ++i) {
-      const double x = a.columns[k][i], y = b.columns[k][i];
-      if (std::isnan(x) && std::isnan(y)) continue;  // rows after a failure
-      const double diff = std::abs(x - y);
-      const double rel = diff == 0.0 ? 0.0 : scale > 0.0 ? diff / scale : std::numeric_limits<double>::infinity();
-      if (!(rel <= d.relative)) {
-        d.relative = std::isnan(rel) ? std::numeric_limits<double>::infinity() : rel;
-        std::ostringstream w;
-        w << a.names[k] << " at t = " << a.time_s[i] << ": " << a.columns[k][i] << " vs " << b.columns[k][i]
-          << " (scale " << scale << ")";
-        d.where = w.str();
-      }
-    }
-  }
-  return d;
 }
 
 // --- daveml::LaneProgram ----------------------------------------------------
@@ -370,7 +321,27 @@ TEST(LanePack, AFailingLaneGetsItsScalarStatusAndTheOthersTheirResults) {
     EXPECT_EQ(alone.ok, l != 2) << alone.status;
     EXPECT_EQ(packed[l].ok, alone.ok);
     EXPECT_EQ(packed[l].status, alone.status);
-    EXPECT_TRUE(same_history(packed[l].history, alone.history)) << "lane " << l;
+    EXPECT_LE(history_difference(packed[l].history, alone.history).relative, 1e-12) << "lane " << l;
+    EXPECT_TRUE(same_history(packed[l].history, lanes::simulate_alone(*lanes.sp[l], *lanes.vp[l], lanes.settings).history))
+        << "lane " << l;
+  }
+}
+
+// What makes a batch store independent of the grouping: a variant gets the
+// same bits in a pack of 8, in a pack of 4 with other variants, and alone.
+TEST(LanePack, AVariantsBitsDoNotDependOnItsPack) {
+  const Lanes eight = dispersed("atmos-09", "rk4", 0.02, 8);
+  for (lanes::LaneIsa isa : lanes::supported_lane_isas()) {
+    SCOPED_TRACE(lanes::lane_isa_name(isa));
+    const std::vector<RunResult> in8 = lanes::simulate_pack(eight.sp, eight.vp, eight.settings, isa);
+    const std::vector<const Scenario*> sp4(eight.sp.begin() + 4, eight.sp.end());
+    const std::vector<const Vehicle*> vp4(eight.vp.begin() + 4, eight.vp.end());
+    const std::vector<RunResult> in4 = lanes::simulate_pack(sp4, vp4, eight.settings, isa);
+    for (std::size_t l = 4; l < 8; ++l) {
+      EXPECT_TRUE(same_history(in8[l].history, in4[l - 4].history)) << "lane " << l;
+      EXPECT_TRUE(same_history(in8[l].history, lanes::simulate_alone(*eight.sp[l], *eight.vp[l], eight.settings, isa).history))
+          << "lane " << l;
+    }
   }
 }
 

@@ -64,25 +64,19 @@ class AtmosphericPack {
       s_.speed_of_sound_m_s[l] = a.speed_of_sound_m_s;
     }
     kernels_.air_data(env_, x.data(), s_);
-    double* ws = aero_ws_.data();
+    // The lanes share the model file, so lane 0's ports serve all of them.
+    const CoefficientAero& aero = flights_.front().vehicle().aero;
+    double alpha_rad[W] = {}, beta_rad[W] = {};
     for (int l = 0; l < W; ++l) {
-      const CoefficientAero& aero = flights_[static_cast<std::size_t>(l)].vehicle().aero;
-      AirData air;
-      air.v_air_B_m_s = Vector3(s_.v_air_B[0][l], s_.v_air_B[1][l], s_.v_air_B[2][l]);
-      air.tas_m_s = s_.tas_m_s[l];
-      air.mach = s_.mach[l];
-      air.w_air_B_rad_s = Vector3(s_.w_air_B[0][l], s_.w_air_B[1][l], s_.w_air_B[2][l]);
-      if (aero.reads_alpha()) air.alpha_rad = angle_of_attack_rad(air.v_air_B_m_s);
-      if (aero.reads_beta()) air.beta_rad = sideslip_rad(air.v_air_B_m_s, air.tas_m_s);
-      aero.write_inputs(air, ws + l, W);
+      const Vector3 v_air_B(s_.v_air_B[0][l], s_.v_air_B[1][l], s_.v_air_B[2][l]);
+      if (aero.reads_alpha()) alpha_rad[l] = angle_of_attack_rad(v_air_B);
+      if (aero.reads_beta()) beta_rad[l] = sideslip_rad(v_air_B, s_.tas_m_s[l]);
     }
+    const double* w_air[3] = {s_.w_air_B[0], s_.w_air_B[1], s_.w_air_B[2]};
+    aero.write_inputs_of_lanes(aero_ws_.data(), W, s_.tas_m_s, w_air, alpha_rad, beta_rad, s_.mach);
     aero_.evaluate(aero_ws_);
-    for (int l = 0; l < W; ++l) {
-      const AeroCoefficients k = flights_[static_cast<std::size_t>(l)].vehicle().aero.coefficients(ws + l, W);
-      s_.cd[l] = k.cd, s_.cl[l] = k.cl, s_.cy[l] = k.cy;
-      s_.croll[l] = k.croll, s_.cpitch[l] = k.cpitch, s_.cyaw[l] = k.cyaw;
-      s_.sref_m2[l] = k.sref_m2, s_.bspan_m[l] = k.bspan_m, s_.cbar_m[l] = k.cbar_m;
-    }
+    double* const coefficients[9] = {s_.cd, s_.cl, s_.cy, s_.croll, s_.cpitch, s_.cyaw, s_.sref_m2, s_.bspan_m, s_.cbar_m};
+    aero.coefficients_of_lanes(aero_ws_.data(), W, coefficients);
     kernels_.derivative(vehicles_, s_, x.data(), dxdt.data());
   }
 

@@ -8,8 +8,10 @@
 #endif
 // GCC 12's avx512fintrin.h initialises its "undefined" vectors from
 // themselves (_mm512_undefined_pd), which -Wuninitialized reports at every use.
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wuninitialized"
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <immintrin.h>
 
 #include <cmath>

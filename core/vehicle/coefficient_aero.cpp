@@ -58,11 +58,43 @@ AeroCoefficients CoefficientAero::coefficients(const double* ws, std::size_t str
   k.sref_m2 = sref_.read_si(ws, stride);
   k.bspan_m = bspan_.read_si(ws, stride);
   k.cbar_m = cbar_.read_si(ws, stride);
-  if ((k.croll != 0.0 || k.cyaw != 0.0) && bspan_.slot < 0)
-    throw daveml::ModelError(model_.file().string() + ": rolling/yawing moment coefficient without referenceWingSpan");
-  if (k.cpitch != 0.0 && cbar_.slot < 0)
-    throw daveml::ModelError(model_.file().string() + ": pitching moment coefficient without referenceWingChord");
+  check_reference_lengths(k.croll, k.cpitch, k.cyaw);
   return k;
+}
+
+void CoefficientAero::check_reference_lengths(double croll, double cpitch, double cyaw) const {
+  if ((croll != 0.0 || cyaw != 0.0) && bspan_.slot < 0)
+    throw daveml::ModelError(model_.file().string() + ": rolling/yawing moment coefficient without referenceWingSpan");
+  if (cpitch != 0.0 && cbar_.slot < 0)
+    throw daveml::ModelError(model_.file().string() + ": pitching moment coefficient without referenceWingChord");
+}
+
+namespace {
+void write_lanes(const daveml::Port& port, double* ws, std::size_t n, const double* si) {
+  if (port.bound())
+    for (std::size_t l = 0; l < n; ++l) port.write_si(ws + l, n, si[l]);
+}
+void read_lanes(const daveml::Port& port, const double* ws, std::size_t n, double* si) {
+  for (std::size_t l = 0; l < n; ++l) si[l] = port.read_si(ws + l, n);
+}
+}  // namespace
+
+void CoefficientAero::write_inputs_of_lanes(double* ws, std::size_t n, const double* tas_m_s,
+                                            const double* const w_air_B_rad_s[3], const double* alpha_rad,
+                                            const double* beta_rad, const double* mach) const {
+  write_lanes(vrw_, ws, n, tas_m_s);
+  write_lanes(pb_, ws, n, w_air_B_rad_s[0]);
+  write_lanes(qb_, ws, n, w_air_B_rad_s[1]);
+  write_lanes(rb_, ws, n, w_air_B_rad_s[2]);
+  write_lanes(alpha_, ws, n, alpha_rad);
+  write_lanes(beta_, ws, n, beta_rad);
+  write_lanes(mach_, ws, n, mach);
+}
+
+void CoefficientAero::coefficients_of_lanes(const double* ws, std::size_t n, double* const out[9]) const {
+  const daveml::Port* ports[9] = {&cd_, &cl_, &cy_, &croll_, &cpitch_, &cyaw_, &sref_, &bspan_, &cbar_};
+  for (int k = 0; k < 9; ++k) read_lanes(*ports[k], ws, n, out[k]);
+  for (std::size_t l = 0; l < n; ++l) check_reference_lengths(out[3][l], out[4][l], out[5][l]);
 }
 
 AeroLoads CoefficientAero::loads_from_outputs(const AirData& air, const double* ws, std::size_t stride) const {

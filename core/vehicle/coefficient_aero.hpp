@@ -60,6 +60,14 @@ class CoefficientAero {
   // The outputs alone (the lane kernels form the loads); throws ModelError for
   // a moment coefficient without its reference length.
   AeroCoefficients coefficients(const double* ws, std::size_t stride) const;
+  // The same two halves for lanes 0..n-1 of a daveml::LaneProgram workspace
+  // (ws[slot * n + lane], lanes of one model file: the same ports), one port
+  // at a time over contiguous lanes. Inputs and outputs are per-lane arrays;
+  // alpha and beta are read only if the model reads them; out[k] in the
+  // order of AeroCoefficients' members.
+  void write_inputs_of_lanes(double* ws, std::size_t n, const double* tas_m_s, const double* const w_air_B_rad_s[3],
+                             const double* alpha_rad, const double* beta_rad, const double* mach) const;
+  void coefficients_of_lanes(const double* ws, std::size_t n, double* const out[9]) const;
   // Whether the model reads the air-data angles (else they need not be computed).
   bool reads_alpha() const { return alpha_.bound(); }
   bool reads_beta() const { return beta_.bound(); }
@@ -67,6 +75,8 @@ class CoefficientAero {
 
  private:
   using Port = daveml::Port;
+  // A moment coefficient needs its reference length (ModelError naming the file).
+  void check_reference_lengths(double croll, double cpitch, double cyaw) const;
 
   daveml::Model model_;
   Port vrw_, pb_, qb_, rb_, alpha_, beta_, mach_;

@@ -234,7 +234,8 @@ int cmd_bench(const CommonOptions& opt, bool json, bool with_mc10k) {
   char host[256] = {};
   gethostname(host, sizeof host - 1);
   if (json) {
-    std::cout << "{\"host\": \"" << host << "\", \"cores\": " << cores << ", \"workloads\": [";
+    std::cout << "{\"host\": \"" << host << "\", \"cores\": " << cores << ", \"lane_isa\": \""
+              << lanes::lane_isa_name(lanes::best_lane_isa()) << "\", \"workloads\": [";
     for (std::size_t i = 0; i < ms.size(); ++i)
       std::cout << (i ? ", " : "") << "{\"name\": \"" << ms[i].workload << "\", \"steps_per_s\": " << ms[i].steps_per_s
                 << ", \"derivatives_per_s\": " << ms[i].derivatives_per_s
@@ -243,7 +244,8 @@ int cmd_bench(const CommonOptions& opt, bool json, bool with_mc10k) {
     std::cout << "]}\n";
     return 0;
   }
-  std::cout << "host " << host << ", " << cores << " hardware threads\n";
+  std::cout << "host " << host << ", " << cores << " hardware threads, lane kernels "
+            << lanes::lane_isa_name(lanes::best_lane_isa()) << "\n";
   for (const Measurement& m : ms)
     std::cout << std::left << std::setw(28) << m.workload << std::right << std::setw(14) << std::fixed
               << std::setprecision(0) << m.steps_per_s << " steps/s  (" << std::setprecision(1)

@@ -42,7 +42,7 @@ struct BatchOptions {
   // Lane-pack width for eligible variants (batch/lane_packs.hpp); 1: every
   // variant alone on the scalar path (--no-lanes), which agrees with the
   // lane store to the lane contract (1e-12), not bit for bit.
-  int lanes = lanes::kDefaultLanes;
+  int lanes = lanes::default_lanes();
   std::string sixdof_version = "?";
   std::string git_revision = "?";
   BatchPartition* partition = nullptr;  // under MPI (batch/mpi_batch.hpp)

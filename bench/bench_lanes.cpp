@@ -4,7 +4,8 @@
 // wall time and steps per second. Small n under valgrind --tool=callgrind
 // shows where the time goes (docs/performance.md). A benchmark program, not
 // a test: it measures and prints, asserts nothing.
-//   sixdof_bench_lanes scalar|lanes2|lanes4|lanes8 [N] [DATA_DIR] [CASES_DIR]
+//   sixdof_bench_lanes scalar|lanes2|lanes4|lanes8[:sse2|:avx2|:avx512] [N] [DATA_DIR] [CASES_DIR]
+// (the lane kernels' ISA: default the widest this CPU has).
 #include <chrono>
 #include <iostream>
 #include <string>
@@ -20,7 +21,9 @@ int main(int argc, char** argv) {
   const long n = argc > 2 ? std::stol(argv[2]) : 64;
   const std::string data = argc > 3 ? argv[3] : SIXDOF_DEFAULT_DATA_DIR;
   const std::string cases = argc > 4 ? argv[4] : SIXDOF_CASES_DIR;
-  const int w = mode == "scalar" ? 1 : std::stoi(mode.substr(5));
+  const std::size_t colon = mode.find(':');
+  const int w = mode == "scalar" ? 1 : std::stoi(mode.substr(5, colon - 5));
+  const lanes::LaneIsa isa = colon == std::string::npos ? lanes::best_lane_isa() : lanes::lane_isa_from_name(mode.substr(colon + 1));
   const reference::Catalog catalog = reference::Catalog::load(cases);
   std::vector<Scenario> scenarios(static_cast<std::size_t>(w), catalog.find("atmos-09"));
   for (int l = 0; l < w; ++l) scenarios[static_cast<std::size_t>(l)].initial.v_EB_N_m_s.y() += 3.0 * l;
@@ -41,7 +44,7 @@ int main(int argc, char** argv) {
     if (w == 1) {
       check += simulate(scenarios[0], vehicles[0], rs).history.columns[1].back();
     } else {
-      for (const RunResult& r : lanes::simulate_pack(sp, vp, rs)) check += r.history.columns[1].back();
+      for (const RunResult& r : lanes::simulate_pack(sp, vp, rs, isa)) check += r.history.columns[1].back();
     }
   }
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

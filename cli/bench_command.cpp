@@ -222,7 +222,7 @@ int cmd_bench(const CommonOptions& opt, bool json, bool with_mc10k) {
   const fs::path data = reference::resolve_data_dir(opt.data_dir, SIXDOF_DEFAULT_DATA_DIR);
   std::vector<Measurement> ms;
   for (const char* id : {"atmos-02", "atmos-09", "atmos-11", "orbit-03B"}) ms.push_back(scalar(catalog, data, id, 1.0));
-  ms.push_back(lanes_run(catalog, data, "atmos-09", lanes::kDefaultLanes, 1.0));
+  ms.push_back(lanes_run(catalog, data, "atmos-09", lanes::default_lanes(), 1.0));
   ms.push_back(derivative(catalog, data, "atmos-09", 1, 400000));
   for (int w : {2, 4, 8}) ms.push_back(derivative(catalog, data, "atmos-09", w, 400000 / w));
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());

@@ -63,6 +63,8 @@ void check_pack(std::span<const Scenario* const> scenarios, std::span<const Vehi
 
 bool supported_width(std::size_t lanes) { return lanes == 2 || lanes == 4 || lanes == 8; }
 
+int default_lanes() { return best_lane_isa() == LaneIsa::Avx512 ? 8 : 4; }
+
 bool lane_eligible(const Scenario& s, const RunSettings& settings) {
   const IntegratorKind k = settings.integrator;
   const bool fixed_explicit = k == IntegratorKind::Euler || k == IntegratorKind::Rk2Heun || k == IntegratorKind::Rk3 ||

@@ -30,9 +30,9 @@ namespace sixdof::lanes {
 
 // Pack widths simulate_pack runs (others run lane by lane on the scalar path).
 bool supported_width(std::size_t lanes);
-// The width batches use by default: 8 (one AVX-512 register, two AVX2 or four
-// SSE2 ones; docs/performance.md has the measured widths).
-inline constexpr int kDefaultLanes = 8;
+// The width batches use by default, the fastest measured for the CPU's best
+// lane ISA (docs/performance.md): 8 with AVX-512 (one register), else 4.
+int default_lanes();
 
 // A variant may join a pack: a sphere/brick case (no aircraft, orbital or
 // rocket definition), an explicit fixed-step integrator (euler, rk2, rk3, rk4,

@@ -244,9 +244,13 @@ void expect_pack_equals_scalar(const Lanes& lanes) {
 // rounding (~1e-9 m) reaches the density and the drag (measured: the
 // kernels' difference is 1.01 times that change at most). A formula error,
 // such as a dropped J2 term (1e-3 of g) or a wrong layer, is 1e-6 or more.
-TEST(LaneKernels, DerivativeEqualsTheScalarOneInEveryLayer) {
-  const double altitudes_m[8] = {-4000.0, 5000.0, 15000.0, 25000.0, 40000.0, 49000.0, 60000.0, 84000.0};
-  Lanes lanes = dispersed("atmos-09", "rk4", 0.01, 8);
+// The same for the model variants a sweep selects: geocentric-radial and
+// inverse-square gravitation, the English sea-level constants, a tabular
+// atmosphere (the per-lane scalar fallback), a steady and a sheared wind,
+// and lanes above 86 km (the per-lane scalar part of the standard) mixed
+// with lanes below.
+constexpr double kLayerAltitudes_m[8] = {-4000.0, 5000.0, 15000.0, 25000.0, 40000.0, 49000.0, 60000.0, 84000.0};
+void expect_kernel_derivatives_equal_scalar(Lanes& lanes, const double (&altitudes_m)[8] = kLayerAltitudes_m) {
   for (int l = 0; l < 8; ++l) {
     InitialConditions& ic = lanes.scenarios[static_cast<std::size_t>(l)].initial;
     ic.position.h_m = altitudes_m[l];
@@ -287,6 +291,39 @@ TEST(LaneKernels, DerivativeEqualsTheScalarOneInEveryLayer) {
       }
     }
   }
+}
+
+TEST(LaneKernels, DerivativeEqualsTheScalarOneInEveryLayer) {
+  Lanes lanes = dispersed("atmos-09", "rk4", 0.01, 8);
+  expect_kernel_derivatives_equal_scalar(lanes);
+}
+
+TEST(LaneKernels, DerivativeEqualsTheScalarOneForEveryModelVariant) {
+  auto variant = [](const char* what, auto change) {  // change(scenario, settings) for every lane
+    SCOPED_TRACE(what);
+    Lanes lanes = dispersed("atmos-09", "rk4", 0.01, 8);
+    for (Scenario& s : lanes.scenarios) change(s, lanes.settings);
+    expect_kernel_derivatives_equal_scalar(lanes);
+  };
+  variant("geocentric radial", [](Scenario&, RunSettings& rs) { rs.gravity_direction = GravityDirection::GeocentricRadial; });
+  variant("inverse square", [](Scenario& s, RunSettings&) { s.gravitation = GravitationModel::InverseSquare; });
+  variant("English sea level", [](Scenario&, RunSettings& rs) { rs.atmosphere = rs.atmosphere.with_sea_level(SeaLevelSet::EnglishHandbook); });
+  variant("steady wind", [](Scenario& s, RunSettings&) {
+    s.wind.kind = WindModel::Kind::Steady;
+    s.wind.steady_N_m_s = Vector3(3.0, -12.0, 0.5);
+  });
+  variant("shear", [](Scenario& s, RunSettings&) {
+    s.wind.kind = WindModel::Kind::LinearShear;
+    s.wind.east_at_msl_m_s = -5.0;
+    s.wind.east_per_m_1_s = 1e-3;
+  });
+  Lanes table = dispersed("atmos-09", "rk4", 0.01, 8);  // the NESC-style tables start at sea level
+  table.settings.atmosphere = Atmosphere::table_uniform(1000.0);
+  const double positive_m[8] = {100.0, 5000.0, 15500.0, 25000.0, 40000.0, 49000.0, 60000.0, 84000.0};
+  expect_kernel_derivatives_equal_scalar(table, positive_m);
+  Lanes high = dispersed("atmos-09", "rk4", 0.01, 8);
+  const double mixed_m[8] = {100000.0, 5000.0, 87000.0, 25000.0, 150000.0, 49000.0, 86000.0, 300000.0};
+  expect_kernel_derivatives_equal_scalar(high, mixed_m);
 }
 
 TEST(LanePack, Cases1To10EveryFixedStepIntegratorMatchScalarOnEveryIsa) {

@@ -11,9 +11,9 @@
 #include <span>
 #include <vector>
 
+#include "core/lanes/pack_kernel.hpp"
 #include "core/recording/signals.hpp"
 #include "core/scenario/simulation.hpp"
-#include "core/lanes/pack_kernel.hpp"
 #include "core/vehicle/daveml/model.hpp"
 
 namespace sixdof::lanes {

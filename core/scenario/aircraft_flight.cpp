@@ -100,9 +100,12 @@ AircraftFlight::AircraftFlight(const Scenario& scenario, const AircraftModel& mo
   std::stable_sort(edges_.begin(), edges_.end(), [](const Edge& x, const Edge& y) { return x.t_s < y.t_s; });
 }
 
-void AircraftFlight::derive(double t, const State13& x, const ControlInputs& in, State13& xdot, Observation& o,
-                            const ControlOutputs* held) {
+AircraftFeedback AircraftFlight::feedback(double t, const State13& x, Observation& o) const {
   observe_environment(scenario_.earth, gravity_, atmosphere_, scenario_.wind, t, x, o);
+  return feedback_from(o);
+}
+
+AircraftFeedback AircraftFlight::feedback_from(const Observation& o) const {
   AircraftFeedback fb;
   fb.air = o.air;
   fb.eas_m_s = o.air.tas_m_s * std::sqrt(o.air_state.density_kg_m3 / rho_sea_level_kg_m3_);
@@ -114,6 +117,12 @@ void AircraftFlight::derive(double t, const State13& x, const ControlInputs& in,
   // unaugmented trim (its SAS sees no pitch rate of the inertial -0.0039 deg/s)
   // while w_NB (rate w.r.t. local level) breaks the turning flight of case 15.
   fb.w_sas_B = o.air.w_air_B_rad_s;
+  return fb;
+}
+
+void AircraftFlight::derive(double t, const State13& x, const ControlInputs& in, State13& xdot, Observation& o,
+                            const ControlOutputs* held) {
+  const AircraftFeedback fb = feedback(t, x, o);
   last_control_ = held ? *held : model_.control(in, fb, ws_);
   const AircraftLoads loads = model_.loads(last_control_, fb, ws_);
   const MassProperties& mp = model_.mass();
@@ -189,14 +198,9 @@ void AircraftFlight::describe_trim(const ControlInputs& in, const Observation& o
   trim_.alpha_rad = o.air.alpha_rad;
   trim_.tas_m_s = o.air.tas_m_s;
   trim_.mach = o.air.mach;
-  trim_.eas_m_s = o.air.tas_m_s * std::sqrt(o.air_state.density_kg_m3 / rho_sea_level_kg_m3_);
+  const AircraftFeedback fb = feedback_from(o);
+  trim_.eas_m_s = fb.eas_m_s;
   trim_.w_IB_B = StateView::w_IB_B(trim_.state);
-  AircraftFeedback fb;
-  fb.air = o.air;
-  fb.eas_m_s = trim_.eas_m_s;
-  fb.position = o.position;
-  fb.attitude_BN = euler321_from_dcm(o.R_BN);
-  fb.w_sas_B = o.air.w_air_B_rad_s;
   const AircraftLoads loads = model_.loads(in, fb, ws_);
   trim_.elevator_rad = loads.elevator_rad;
   trim_.power_lever_frac = loads.power_lever_frac;
@@ -246,10 +250,9 @@ void AircraftFlight::begin_step(double t, const State13& x) {
   // The events (command steps) come before the step that starts at their time,
   // so the sample at t sees them.
   if (!(control_frame_s_ > 0.0) || t < next_sample_s_ - 1e-9 * control_frame_s_) return;
+  // The control law alone (no loads, no rigid-body equations): its outputs are what is held.
   Observation o;
-  State13 xdot;
-  derive(t, x, inputs_at(t, x), xdot, o);
-  held_ = last_control_;
+  held_ = model_.control(inputs_at(t, x), feedback(t, x, o), ws_);
   next_sample_s_ = (std::floor(t / control_frame_s_ + 1e-9) + 1.0) * control_frame_s_;
 }
 

@@ -76,6 +76,10 @@ class AircraftFlight {
   // The control-law inputs at (t, x): the commands, and the cross-track
   // distance once a lateral course offset is active.
   ControlInputs inputs_at(double t, const State13& x) const;
+  // The environment at (t, x) into o and what the control law and the
+  // models are fed from it.
+  AircraftFeedback feedback(double t, const State13& x, Observation& o) const;
+  AircraftFeedback feedback_from(const Observation& o) const;
   // held: control outputs to use instead of evaluating the control law.
   void derive(double t, const State13& x, const ControlInputs& in, State13& xdot, Observation& o,
               const ControlOutputs* held = nullptr);

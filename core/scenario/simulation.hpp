@@ -108,17 +108,15 @@ class AtmosphericFlight {
   void apply_event(double, State13&) const {}
   void record(TimeHistory& h, double t, const State13& x);
   Observation observe(double t, const State13& x);
-
-  // operator() in the pieces that a lane pack (core/lanes/) runs per lane
-  // around its batched aero evaluation, so each formula exists once:
-  // environment fills o up to the air data; complete takes o.aero_Mrc to the
-  // moment about the CM and a_EB_I; derivative is the rigid-body x'.
-  void environment(double t, const State13& x, Observation& o) const;
-  void complete(Observation& o) const;
-  State13 derivative(const State13& x, const Observation& o) const;
   const Vehicle& vehicle() const { return vehicle_; }
 
  private:
+  // operator() in its pieces: environment fills o up to the air data;
+  // complete takes o.aero_Mrc to the moment about the CM and a_EB_I;
+  // derivative is the rigid-body x'.
+  void environment(double t, const State13& x, Observation& o) const;
+  void complete(Observation& o) const;
+  State13 derivative(const State13& x, const Observation& o) const;
   void evaluate(double t, const State13& x, Observation& o);
 
   const Scenario& scenario_;

@@ -95,7 +95,9 @@ TEST(OrbitalInvariants, EnergyAndAngularMomentum) {
   for (std::size_t i = 0; i < drag.history.rows(); ++i) {
     const double e = column3(drag.history, "eiVelocity_m_s_", i).squaredNorm() / 2.0 -
                      mu / column3(drag.history, "eiPosition_m_", i).norm();
-    if (i > 0) EXPECT_LT(e, prev) << "drag must dissipate energy, record " << i;
+    if (i > 0) {
+      EXPECT_LT(e, prev) << "drag must dissipate energy, record " << i;
+    }
     prev = e;
   }
 }

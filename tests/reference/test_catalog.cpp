@@ -31,7 +31,9 @@ TEST(Catalog, EveryCaseIdOfTheCommandContractIsDefined) {
     EXPECT_FALSE(s.title.empty()) << s.id;
     EXPECT_FALSE(s.verifies.empty()) << s.id;
     EXPECT_GT(s.duration_s, 0.0) << s.id;
-    if (!s.runnable) EXPECT_FALSE(s.not_runnable_reason.empty()) << s.id;
+    if (!s.runnable) {
+      EXPECT_FALSE(s.not_runnable_reason.empty()) << s.id;
+    }
   }
   EXPECT_EQ(found, expected);
   EXPECT_EQ(orbital, 27);

@@ -15,3 +15,8 @@ target_link_libraries(sixdof_tests PRIVATE ${HDF5_C_LIBRARIES} ${HDF5_LIBRARIES}
 add_dependencies(sixdof_tests sixdof)  # the CLI tests run the executable
 include(GoogleTest)
 gtest_discover_tests(sixdof_tests DISCOVERY_TIMEOUT 60)
+
+# The ISA-specific lane kernel objects export nothing the linker could merge
+# into code for other CPUs (tests/lanes/kernel_symbols.sh says why).
+add_test(NAME LaneKernelObjects.ExportOnlyTheirIsaNamespace
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lanes/kernel_symbols.sh $<TARGET_OBJECTS:sixdof_core>)

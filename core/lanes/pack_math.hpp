@@ -2,12 +2,14 @@
 // vector extensions, so + - * / and comparisons compile to the widest vector
 // instructions of the translation unit's target (SSE2, AVX2 or AVX-512; see
 // pack_kernel.hpp for the dispatch). sqrt is the correctly rounded vector
-// instruction; pow and exp are glibc's libmvec (<= 1 ulp, documented by glibc,
-// measured in tests/lanes/), called at the widest width the target has.
+// instruction; pow and exp are glibc's libmvec (<= 1 ulp by glibc's
+// documentation; tests/lanes/ bounds their effect on the derivative), called
+// at the widest width the target has, padded (native_chunks).
 //
 // Included only inside namespace sixdof::lanes::SIXDOF_LANE_ISA, so every
 // instantiation belongs to one ISA: nothing compiled for AVX-512 can be
-// merged by the linker into code that runs on a CPU without it.
+// merged by the linker into code that runs on a CPU without it
+// (LaneKernelObjects.ExportOnlyTheirIsaNamespace checks the objects).
 #ifndef SIXDOF_LANE_ISA
 #error "pack_math.hpp is included by the pack_kernel_<isa>.cpp translation units only"
 #endif

@@ -57,8 +57,8 @@ class CoefficientAero {
   // (stride 1: a scalar workspace; lane l of a daveml::LaneProgram: ws + l, W).
   void write_inputs(const AirData& air, double* ws, std::size_t stride) const;
   AeroLoads loads_from_outputs(const AirData& air, const double* ws, std::size_t stride) const;
-  // The outputs alone (the lane kernels form the loads); throws ModelError for
-  // a moment coefficient without its reference length.
+  // The outputs alone, before they are formed into loads; throws ModelError
+  // for a moment coefficient without its reference length.
   AeroCoefficients coefficients(const double* ws, std::size_t stride) const;
   // The same two halves for lanes 0..n-1 of a daveml::LaneProgram workspace
   // (ws[slot * n + lane], lanes of one model file: the same ports), one port

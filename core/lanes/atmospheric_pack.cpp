@@ -99,7 +99,9 @@ PackEnvironment pack_environment(const Scenario& scenario, const RunSettings& se
   e.j2_coefficient = g.j2;
   e.r_ref_m = g.r_ref_m;
   const WindModel& w = scenario.wind;
-  e.wind_kind = w.kind == WindModel::Kind::Steady ? 1 : w.kind == WindModel::Kind::LinearShear ? 2 : 0;
+  e.wind = w.kind == WindModel::Kind::Steady        ? PackWind::Steady
+           : w.kind == WindModel::Kind::LinearShear ? PackWind::LinearShear
+                                                    : PackWind::None;
   for (int i = 0; i < 3; ++i) e.wind_N_m_s[i] = w.steady_N_m_s[i];
   e.wind_east_at_msl_m_s = w.east_at_msl_m_s;
   e.wind_east_per_m_1_s = w.east_per_m_1_s;
@@ -113,6 +115,7 @@ PackEnvironment pack_environment(const Scenario& scenario, const RunSettings& se
     e.layer_p_Pa[i] = b.p_Pa[i];
   }
   e.gmr_K_m = us1976::gmr_K_m(b.c);
+  for (int i = 0; i < 7; ++i) e.layer_exponent[i] = e.layer_L_K_m[i] != 0.0 ? e.gmr_K_m / e.layer_L_K_m[i] : 0.0;
   e.M0_kg_kmol = b.c.M0_kg_kmol;
   e.Rstar_J_kmolK = b.c.Rstar_J_kmolK;
   e.gamma = us1976::kGamma;

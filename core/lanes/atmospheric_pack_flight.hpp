@@ -6,12 +6,12 @@
 // (the step loop allocates nothing). simulate_pack runs W = 2, 4, 8.
 #pragma once
 #include <array>
-#include <cmath>
 #include <limits>
 #include <span>
 #include <vector>
 
 #include "core/lanes/pack_kernel.hpp"
+#include "core/math/rotations.hpp"
 #include "core/recording/signals.hpp"
 #include "core/scenario/simulation.hpp"
 #include "core/vehicle/daveml/model.hpp"
@@ -52,9 +52,8 @@ class AtmosphericPack {
   }
 
   void operator()(double t, const State& x, State& dxdt) {
-    // R_EI as rotation_z_passive computes it, once for the pack.
-    const double angle_rad = env_.omega_rad_s * t;
-    kernels_.environment(env_, std::cos(angle_rad), std::sin(angle_rad), x.data(), s_);
+    const Matrix3 R_EI = rotation_z_passive(env_.omega_rad_s * t);  // once for the pack
+    kernels_.environment(env_, R_EI(0, 0), R_EI(0, 1), x.data(), s_);
     for (int l = 0; l < W; ++l) {
       const double h = s_.h_m[l];
       if (env_.atmosphere_equations && h >= env_.min_altitude_m && h <= env_.max_altitude_m) continue;
@@ -67,11 +66,12 @@ class AtmosphericPack {
     // The lanes share the model file, so lane 0's ports serve all of them.
     const CoefficientAero& aero = flights_.front().vehicle().aero;
     double alpha_rad[W] = {}, beta_rad[W] = {};
-    for (int l = 0; l < W; ++l) {
-      const Vector3 v_air_B(s_.v_air_B[0][l], s_.v_air_B[1][l], s_.v_air_B[2][l]);
-      if (aero.reads_alpha()) alpha_rad[l] = angle_of_attack_rad(v_air_B);
-      if (aero.reads_beta()) beta_rad[l] = sideslip_rad(v_air_B, s_.tas_m_s[l]);
-    }
+    if (aero.reads_alpha() || aero.reads_beta())
+      for (int l = 0; l < W; ++l) {
+        const Vector3 v_air_B(s_.v_air_B[0][l], s_.v_air_B[1][l], s_.v_air_B[2][l]);
+        alpha_rad[l] = angle_of_attack_rad(v_air_B);
+        beta_rad[l] = sideslip_rad(v_air_B, s_.tas_m_s[l]);
+      }
     const double* w_air[3] = {s_.w_air_B[0], s_.w_air_B[1], s_.w_air_B[2]};
     aero.write_inputs_of_lanes(aero_ws_.data(), W, s_.tas_m_s, w_air, alpha_rad, beta_rad, s_.mach);
     aero_.evaluate(aero_ws_);

@@ -37,6 +37,8 @@ namespace sixdof::lanes {
 
 inline constexpr int kMaxLanes = 8;
 
+enum class PackWind { None, Steady, LinearShear };  // WindModel::Kind, without Eigen in the kernels
+
 // What the pack shares (one case: one Earth, gravitation, wind, atmosphere).
 struct PackEnvironment {
   // Earth (core/earth/ellipsoid.hpp)
@@ -45,8 +47,8 @@ struct PackEnvironment {
   bool j2 = true;
   bool geocentric_radial = false;
   double mu_m3_s2 = 0.0, j2_coefficient = 0.0, r_ref_m = 0.0;
-  // Wind (core/atmosphere/wind.hpp): 0 none, 1 steady, 2 linear shear of the east component
-  int wind_kind = 0;
+  // Wind (core/atmosphere/wind.hpp)
+  PackWind wind = PackWind::None;
   double wind_N_m_s[3] = {0.0, 0.0, 0.0};
   double wind_east_at_msl_m_s = 0.0, wind_east_per_m_1_s = 0.0;
   // Atmosphere: true when it is the US 1976 equations (either sea-level set)
@@ -54,6 +56,7 @@ struct PackEnvironment {
   // Atmosphere::at per lane, as it does above 86 km and out of range.
   bool atmosphere_equations = false;
   double layer_H_m[7] = {}, layer_L_K_m[7] = {}, layer_T_K[7] = {}, layer_p_Pa[7] = {};
+  double layer_exponent[7] = {};  // gmr / L of eq. 33a (0 for the isothermal layers)
   double gmr_K_m = 0.0, M0_kg_kmol = 0.0, Rstar_J_kmolK = 0.0, gamma = 0.0, R0_m = 0.0;
   double min_altitude_m = 0.0, max_altitude_m = 0.0;
 };

@@ -89,7 +89,7 @@ V3<W> cross(const V3<W>& a, const V3<W>& b) {
 template <int W>
 void atmosphere_equations(const PackEnvironment& e, Pack<W> z_m, PackScratch& s) {
   const Pack<W> H = e.R0_m * z_m / (e.R0_m + z_m);  // eq. 18
-  double Hb[W], L[W], Tb[W], pb[W];
+  double Hb[W], L[W], Tb[W], pb[W], n[W];
   bool isothermal = false, gradient = false;
   for (int l = 0; l < W; ++l) {
     int i = 6;
@@ -98,6 +98,7 @@ void atmosphere_equations(const PackEnvironment& e, Pack<W> z_m, PackScratch& s)
     L[l] = e.layer_L_K_m[i];
     Tb[l] = e.layer_T_K[i];
     pb[l] = e.layer_p_Pa[i];
+    n[l] = e.layer_exponent[i];
     (L[l] == 0.0 ? isothermal : gradient) = true;
   }
   const Pack<W> Lp = Pack<W>::load(L), Tbp = Pack<W>::load(Tb), pbp = Pack<W>::load(pb);
@@ -108,7 +109,7 @@ void atmosphere_equations(const PackEnvironment& e, Pack<W> z_m, PackScratch& s)
   Pack<W> p = zero;
   if (gradient) {  // eq. 33a; lanes of isothermal layers take pow(1, 1)
     const Pack<W> base = select(has_gradient, Tbp / (Tbp + Lp * dH), one);
-    const Pack<W> exponent = select(has_gradient, e.gmr_K_m / Lp, one);
+    const Pack<W> exponent = select(has_gradient, Pack<W>::load(n), one);
     p = pbp * pow(base, exponent);
   }
   if (isothermal) p = select(has_gradient, p, pbp * exp(-e.gmr_K_m * dH / Tbp));  // eq. 33b
@@ -123,11 +124,11 @@ template <int W>
 void air_data(const PackEnvironment& e, const double* x, PackScratch& s) {
   V3<W> v_air_N = load3<W>(s.v_EB_N);
   const Pack<W> h = Pack<W>::load(s.h_m);
-  if (e.wind_kind == 1) {
+  if (e.wind == PackWind::Steady) {
     v_air_N.x = v_air_N.x - e.wind_N_m_s[0];
     v_air_N.y = v_air_N.y - e.wind_N_m_s[1];
     v_air_N.z = v_air_N.z - e.wind_N_m_s[2];
-  } else if (e.wind_kind == 2) {
+  } else if (e.wind == PackWind::LinearShear) {
     v_air_N.y = v_air_N.y - (e.wind_east_at_msl_m_s + e.wind_east_per_m_1_s * h);
   }
   const M3<W> R_BN = load9<W>(s.R_BN);
@@ -147,7 +148,8 @@ void air_data(const PackEnvironment& e, const double* x, PackScratch& s) {
 
 // observe_environment up to the atmosphere, and gravitation.
 template <int W>
-void environment(const PackEnvironment& e, double c, double sn, const double* x, PackScratch& s) {
+void environment(const PackEnvironment& e, double cos_wt, double sin_wt, const double* x, PackScratch& s) {
+  const double c = cos_wt, sn = sin_wt;
   const V3<W> r_I = load3<W>(x, 0), v_I = load3<W>(x, 3);
   // R_EI = rotation_z_passive(omega t) = [c s 0; -s c 0; 0 0 1].
   const V3<W> r_E{c * r_I.x + sn * r_I.y, c * r_I.y - sn * r_I.x, r_I.z};
@@ -258,10 +260,8 @@ void derivative(const PackVehicles& veh, const PackScratch& s, const double* x, 
   const V3<W> M_mrc{qs * (Pack<W>::load(s.croll) * b), qs * (Pack<W>::load(s.cpitch) * Pack<W>::load(s.cbar_m)),
                     qs * (Pack<W>::load(s.cyaw) * b)};
   // M_cm = M_mrc - r_(mrc->cm) x F; a = g + R_IB F / m.
-  const V3<W> M = [&] {
-    const V3<W> rxF = cross(load3<W>(veh.r_MrcToCm_B_m), F);
-    return V3<W>{M_mrc.x - rxF.x, M_mrc.y - rxF.y, M_mrc.z - rxF.z};
-  }();
+  const V3<W> rxF = cross(load3<W>(veh.r_MrcToCm_B_m), F);
+  const V3<W> M{M_mrc.x - rxF.x, M_mrc.y - rxF.y, M_mrc.z - rxF.z};
   const Pack<W> m = Pack<W>::load(veh.mass_kg);
   const V3<W> F_I = load9<W>(s.R_BI).transposed_times(F);
   const V3<W> g = load3<W>(s.g_I);

@@ -91,13 +91,7 @@ inline Mask<W> operator<(Pack<W> a, Pack<W> b) { return {a.v < b.v}; }
 template <int W>
 inline Mask<W> operator>(Pack<W> a, Pack<W> b) { return {a.v > b.v}; }
 template <int W>
-inline Mask<W> operator>=(Pack<W> a, Pack<W> b) { return {a.v >= b.v}; }
-template <int W>
-inline Mask<W> operator<=(Pack<W> a, Pack<W> b) { return {a.v <= b.v}; }
-template <int W>
 inline Mask<W> operator!=(Pack<W> a, Pack<W> b) { return {a.v != b.v}; }
-template <int W>
-inline Mask<W> operator||(Mask<W> a, Mask<W> b) { return {a.m | b.m}; }
 template <int W>
 inline Mask<W> operator&&(Mask<W> a, Mask<W> b) { return {a.m & b.m}; }
 

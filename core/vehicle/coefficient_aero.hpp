@@ -57,9 +57,6 @@ class CoefficientAero {
   // (stride 1: a scalar workspace; lane l of a daveml::LaneProgram: ws + l, W).
   void write_inputs(const AirData& air, double* ws, std::size_t stride) const;
   AeroLoads loads_from_outputs(const AirData& air, const double* ws, std::size_t stride) const;
-  // The outputs alone, before they are formed into loads; throws ModelError
-  // for a moment coefficient without its reference length.
-  AeroCoefficients coefficients(const double* ws, std::size_t stride) const;
   // The same two halves for lanes 0..n-1 of a daveml::LaneProgram workspace
   // (ws[slot * n + lane], lanes of one model file: the same ports), one port
   // at a time over contiguous lanes. Inputs and outputs are per-lane arrays;
@@ -75,6 +72,8 @@ class CoefficientAero {
 
  private:
   using Port = daveml::Port;
+  // The outputs alone, before they are formed into loads.
+  AeroCoefficients coefficients(const double* ws, std::size_t stride) const;
   // A moment coefficient needs its reference length (ModelError naming the file).
   void check_reference_lengths(double croll, double cpitch, double cyaw) const;
 

@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
   const std::string cases = argc > 2 ? argv[2] : SIXDOF_CASES_DIR;
   const reference::Catalog catalog = reference::Catalog::load(cases);
   const Scenario& s = catalog.find("atmos-11");
-  const AircraftModel model = load_aircraft_model(*s.aircraft, data);
+  const AircraftModel model = load_aircraft_model(s, data);
   RunSettings settings;
   AircraftFlight flight(s, model, settings);
   const State13 x0 = flight.initial_state();

@@ -22,7 +22,7 @@ int cmd_batch(const CommonOptions& opt, const BatchCommandOptions& b) {
   const fs::path data_dir = reference::resolve_data_dir(opt.data_dir, SIXDOF_DEFAULT_DATA_DIR);
   sweeps::VariantSpec spec;
   if (b.spec_file) {
-    spec = sweeps::read_variant_spec(*b.spec_file, catalog);
+    spec = sweeps::read_variant_spec(*b.spec_file, catalog, data_dir);
   } else {
     // The same choices from the command line; the text stored (and compared
     // on --resume) is the option list itself.
@@ -42,7 +42,7 @@ int cmd_batch(const CommonOptions& opt, const BatchCommandOptions& b) {
     std::ostringstream text;
     text << "# sixdof " << b.command << " from command-line options\n" << b.option_text << "\n";
     spec.source_text = text.str();
-    sweeps::validate(spec, catalog);
+    sweeps::validate(spec, catalog, data_dir);
   }
   if (b.command == "mc" && spec.samples <= 0)
     throw std::invalid_argument("mc: the spec has no [monte_carlo] section with samples > 0");

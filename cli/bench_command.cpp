@@ -183,7 +183,7 @@ Measurement batch_mc(const reference::Catalog& catalog, const fs::path& data, in
   fs::create_directories(dir);
   const fs::path spec_file = dir / "bench.toml";
   { std::ofstream(spec_file) << spec_text.str(); }
-  const sweeps::VariantSpec spec = sweeps::read_variant_spec(spec_file, catalog);
+  const sweeps::VariantSpec spec = sweeps::read_variant_spec(spec_file, catalog, data);
   const double steps = samples * catalog.find("atmos-09").duration_s / 0.01;
   const auto t0 = std::chrono::steady_clock::now();
   if (hdf5) {

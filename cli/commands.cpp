@@ -253,10 +253,10 @@ int cmd_trim(const CommonOptions& opt, const std::string& id, bool only_selected
   using namespace units;
   const reference::Catalog catalog = load_catalog(opt);
   const Scenario& s = catalog.find(id);  // trimming needs the definition, not runnable = true
-  if (!s.aircraft) throw std::invalid_argument("case " + id + " has no [trim]: not an aircraft case");
+  if (!trims_at_start(s.kind)) throw std::invalid_argument("case " + id + " has no [trim]: not an aircraft case");
   const fs::path data_dir = reference::resolve_data_dir(opt.data_dir, SIXDOF_DEFAULT_DATA_DIR);
   RunSettings settings = run_settings(opt);
-  const AircraftModel model = load_aircraft_model(*s.aircraft, data_dir);
+  const AircraftModel model = load_aircraft_model(s, data_dir);
   std::vector<TrimDefinition> defs{TrimDefinition::ZeroInertialRate, TrimDefinition::FollowEarthCurvaturePitch,
                                    TrimDefinition::HoldLocalLevel};
   if (only_selected_definition) defs = {settings.trim_definition};

@@ -136,7 +136,7 @@ int cmd_explain(const CommonOptions& opt, const std::vector<std::string>& ids, b
   int failed = 0;
   for (const Scenario* s : scenarios) {
     sweeps::CaseExplanation e;
-    if (s->orbital) {
+    if (s->category == "orbital") {  // the NESC orbital set's data, not the flight kind
       e = sweeps::skipped_case(s->id, "orbital: only one tool's end states (JEOD regression runs), no SIM time histories: no inter-tool difference to explain");
     } else if (!s->runnable) {
       e = sweeps::skipped_case(s->id, "not runnable: " + s->not_runnable_reason);

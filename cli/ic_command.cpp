@@ -27,7 +27,7 @@ int cmd_ic(const CommonOptions& opt, const IcCommandOptions& ic) {
   RunSettings settings = run_settings(opt);
   if (ic.spec_file) {
     // The variant exactly as a batch of this spec runs it (same draws).
-    const sweeps::VariantSpec spec = sweeps::read_variant_spec(*ic.spec_file, catalog);
+    const sweeps::VariantSpec spec = sweeps::read_variant_spec(*ic.spec_file, catalog, data_dir);
     const std::vector<sweeps::Variant> variants = sweeps::expand(spec);
     const sweeps::Variant* chosen = nullptr;
     for (const sweeps::Variant& v : variants) {

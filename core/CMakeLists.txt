@@ -14,6 +14,7 @@ add_library(sixdof_core STATIC
   vehicle/coefficient_aero.cpp
   vehicle/mass_properties.cpp
   scenario/simulation.cpp
+  scenario/flight_kind.cpp
   scenario/run.cpp
   scenario/initial_report.cpp
   scenario/orbital_flight.cpp

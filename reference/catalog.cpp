@@ -25,24 +25,31 @@ void read_coefficient_aero_case(const ScenarioReader& r, const toml::table& root
   read_environment(r, root, s);
   const toml::table& veh = r.table(root, "vehicle", "vehicle");
   r.only_keys(veh, {"aero", "inertia", "aero_overrides"}, "vehicle");
+  s.kind = CoefficientAeroBody{};
   s.aero_model = r.string(veh, "aero", "vehicle.aero");
   s.inertia_model = r.string(veh, "inertia", "vehicle.inertia");
-  if (const toml::node* ov = veh.get("aero_overrides")) {
-    if (!ov->is_table()) r.fail(ov, "vehicle.aero_overrides must be a table of varID = number");
-    for (const auto& [k, v] : *ov->as_table()) {
-      const std::string key(k.str());
-      s.aero_overrides.emplace_back(key, r.number(*ov->as_table(), key.c_str(), "vehicle.aero_overrides." + key));
-    }
-  }
+  read_model_overrides(r, veh, "aero_overrides", "vehicle", s.overrides.aero);
   read_initial(r, root, s);
 }
 
 }  // namespace
 
+void read_model_overrides(const ScenarioReader& r, const toml::table& t, const char* key, const std::string& path,
+                          std::vector<std::pair<std::string, double>>& out) {
+  const toml::node* ov = t.get(key);
+  if (!ov) return;
+  const std::string where = path + "." + key;
+  if (!ov->is_table()) r.fail(ov, where + " must be a table of varID = number");
+  for (const auto& [k, v] : *ov->as_table()) {
+    const std::string var(k.str());
+    out.emplace_back(var, r.number(*ov->as_table(), var.c_str(), where + "." + var));
+  }
+}
+
 void read_environment(const ScenarioReader& r, const toml::table& root, Scenario& s) {
   const toml::table& env = r.table(root, "environment", "environment");
   r.only_keys(env, {"earth", "gravitation", "atmosphere", "wind", "wind_ned_ft_s", "wind_east_at_msl_ft_s",
-                    "wind_east_per_altitude_ft_s_per_ft"},
+                    "wind_east_per_altitude_ft_s_per_ft", "density_factor", "temperature_offset_K"},
               "environment");
   const std::string earth = r.string(env, "earth", "environment.earth");
   if (earth == "wgs84-rotating") s.earth = wgs84_rotating();
@@ -58,9 +65,20 @@ void read_environment(const ScenarioReader& r, const toml::table& root, Scenario
   const std::string atm = r.string(env, "atmosphere", "environment.atmosphere");
   if (atm != "us1976") r.fail(env.get("atmosphere"), "environment.atmosphere '" + atm + "': expected us1976");
 
+  // A non-standard day (AtmospherePerturbation); the NESC cases fly the standard one.
+  s.atmosphere_perturbation.density_factor = r.optional_number(env, "density_factor", "environment.density_factor", 1.0);
+  if (!(s.atmosphere_perturbation.density_factor > 0.0))
+    r.fail(env.get("density_factor"), "environment.density_factor must be positive");
+  s.atmosphere_perturbation.temperature_offset_K =
+      r.optional_number(env, "temperature_offset_K", "environment.temperature_offset_K", 0.0);
+
   const std::string wind = r.string(env, "wind", "environment.wind");
   if (wind == "none") {
     s.wind.kind = WindModel::Kind::None;
+    if (env.get("wind_ned_ft_s")) r.fail(env.get("wind_ned_ft_s"), "environment.wind_ned_ft_s given with wind = \"none\"");
+    // A dispersion of the steady wind adds one to a case without wind.
+    r.optional_vector3(env, "wind_ned_ft_s", "environment.wind_ned_ft_s", Vector3::Zero());
+    r.inserted_with("environment.wind_ned_ft_s", "wind", "steady");
   } else if (wind == "steady") {
     s.wind.kind = WindModel::Kind::Steady;
     s.wind.steady_N_m_s = r.vector3(env, "wind_ned_ft_s", "environment.wind_ned_ft_s") * kFtToM;
@@ -95,25 +113,24 @@ void read_initial(const ScenarioReader& r, const toml::table& root, Scenario& s)
   else r.fail(ini.get("body_rate_wrt"), "initial.body_rate_wrt '" + wrt + "': expected inertial or earth");
 }
 
-Scenario load_scenario(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw ScenarioError(file.string() + ": cannot open scenario file");
-  std::stringstream buf;
-  buf << in.rdbuf();
-  Scenario s;
-  s.file = file;
-  s.source_text = buf.str();
-  toml::table root;
+namespace {
+
+toml::table parse_scenario_text(const std::filesystem::path& file, const std::string& text) {
   try {
-    root = toml::parse(s.source_text, file.string());
+    return toml::parse(text, file.string());
   } catch (const toml::parse_error& e) {
     std::ostringstream m;
     m << file.string() << ":" << e.source().begin.line << ": not valid TOML: " << e.description();
     throw ScenarioError(m.str());
   }
-  ScenarioReader r(file, root);
+}
+
+// The whole scenario from its parsed file; s.file and s.source_text are set.
+void read_scenario(const toml::table& root, Scenario& s) {
+  ScenarioReader r(s.file, root);
+  r.list_parameters_in(&s.parameters);
   s.id = r.string(root, "id", "id");
-  if (s.id != file.stem().string()) r.fail(root.get("id"), "id '" + s.id + "' does not match the file name");
+  if (s.id != s.file.stem().string()) r.fail(root.get("id"), "id '" + s.id + "' does not match the file name");
   s.title = r.string(root, "title", "title");
   s.verifies = r.string(root, "verifies", "verifies");
   s.category = r.string(root, "category", "category");
@@ -126,6 +143,9 @@ Scenario load_scenario(const std::filesystem::path& file) {
   s.record_interval_s = r.number(root, "record_interval_s", "record_interval_s");
   if (!(s.duration_s > 0.0)) r.fail(root.get("duration_s"), "duration_s must be positive");
   if (!(s.record_interval_s > 0.0)) r.fail(root.get("record_interval_s"), "record_interval_s must be positive");
+  const char* grid = "the case's time grid (every variant of a batch records the same times)";
+  r.not_used("duration_s", grid);
+  r.not_used("record_interval_s", grid);
   // The full definition is read only for runnable cases; the others are
   // catalog entries until the code that runs them exists.
   if (!s.runnable && s.category == "atmospheric" && root.get("trim")) {
@@ -147,6 +167,73 @@ Scenario load_scenario(const std::filesystem::path& file) {
       r.fail(root.get("runnable"), "runnable = true, but sixdof has no runner for this kind of case yet");
     }
   }
+}
+
+// Adds delta to the number p names in the parsed file (inserting it, with
+// its default, when the file leaves it out).
+void edit_number(toml::table& root, const ScenarioParameter& p, double delta, const std::filesystem::path& file) {
+  toml::table* table = p.table.empty() ? &root : root.at_path(p.table).as_table();
+  if (!table) throw ScenarioError(file.string() + ": no table [" + p.table + "] for " + p.name);
+  const double value = p.nominal + delta;
+  if (p.component < 0) {
+    table->insert_or_assign(p.key, value);
+  } else {
+    toml::array* a = table->get_as<toml::array>(p.key);
+    if (!a) {
+      table->insert_or_assign(p.key, toml::array{0.0, 0.0, 0.0});
+      a = table->get_as<toml::array>(p.key);
+    }
+    if (a->size() != 3) throw ScenarioError(file.string() + ": " + p.table + "." + p.key + " is not a 3-vector");
+    a->replace(a->cbegin() + p.component, value);
+  }
+  if (!p.inserted_with_key.empty() && !p.present) table->insert_or_assign(p.inserted_with_key, p.inserted_with_value);
+}
+
+}  // namespace
+
+const ScenarioParameter* find_parameter(const Scenario& s, const std::string& name) {
+  for (const ScenarioParameter& p : s.parameters)
+    if (p.name == name) return &p;
+  return nullptr;
+}
+
+Scenario load_scenario(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw ScenarioError(file.string() + ": cannot open scenario file");
+  std::stringstream buf;
+  buf << in.rdbuf();
+  Scenario s;
+  s.file = file;
+  s.source_text = buf.str();
+  read_scenario(parse_scenario_text(file, s.source_text), s);
+  return s;
+}
+
+Scenario load_scenario_with(const Scenario& nominal, const std::vector<ParameterEdit>& edits) {
+  toml::table root = parse_scenario_text(nominal.file, nominal.source_text);
+  for (const ParameterEdit& e : edits) {
+    const ScenarioParameter* p = find_parameter(nominal, e.name);
+    if (!p) throw ScenarioError(nominal.file.string() + ": no number '" + e.name + "' in case " + nominal.id);
+    if (!p->refused.empty())
+      throw ScenarioError(nominal.file.string() + ": '" + e.name + "' of case " + nominal.id + " cannot be changed: " +
+                          p->refused);
+    // Every component of a vector from its nominal: edit the components in place, one at a time.
+    ScenarioParameter current = *p;
+    if (const toml::node* n = current.table.empty() ? root.get(current.key) : root.at_path(current.table + "." + current.key).node()) {
+      if (current.component >= 0 && n->is_array() && n->as_array()->size() == 3) {
+        const toml::node& el = *n->as_array()->get(static_cast<std::size_t>(current.component));
+        current.nominal = el.is_integer() ? static_cast<double>(el.as_integer()->get()) : el.value_or(current.nominal);
+      } else if (current.component < 0) {
+        current.nominal = n->is_integer() ? static_cast<double>(n->as_integer()->get()) : n->value_or(current.nominal);
+      }
+      current.present = true;
+    }
+    edit_number(root, current, e.delta, nominal.file);
+  }
+  Scenario s;
+  s.file = nominal.file;
+  s.source_text = nominal.source_text;
+  read_scenario(root, s);
   return s;
 }
 

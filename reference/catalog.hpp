@@ -18,6 +18,20 @@ struct ScenarioError : std::runtime_error {
 
 Scenario load_scenario(const std::filesystem::path& file);
 
+// A change of one number of a scenario file (Scenario::parameters): delta in
+// the file's unit for that number.
+struct ParameterEdit {
+  std::string name;  // e.g. "initial.velocity_ned_ft_s.E", "trim.altitude_msl_ft", "propulsion.stage1_thrust_N"
+  double delta = 0.0;
+};
+// The scenario read again, by its kind's own reader, from its file text with
+// the edits applied (several edits of one vector add up). ScenarioError
+// naming the file when a name is not a number of the file, is refused by its
+// kind, or the edited file is invalid (e.g. a mass that became negative).
+Scenario load_scenario_with(const Scenario& nominal, const std::vector<ParameterEdit>& edits);
+// The entry of s.parameters with that name, or null.
+const ScenarioParameter* find_parameter(const Scenario& s, const std::string& name);
+
 class Catalog {
  public:
   // Loads every *.toml in dir, sorted by id; an unreadable or invalid file is an error.

@@ -56,6 +56,8 @@ void read_trim(const ScenarioReader& r, const toml::table& root, const Scenario&
   tc.initial_guess_throttle_frac = r.number(t, "initial_guess_throttle_frac", "trim.initial_guess_throttle_frac");
   tc.initial_guess_long_stick_frac = r.number(t, "initial_guess_long_stick_frac", "trim.initial_guess_long_stick_frac");
   tc.initial_guess_alpha_rad = r.number(t, "initial_guess_alpha_deg", "trim.initial_guess_alpha_deg") * kDegToRad;
+  for (const char* guess : {"trim.initial_guess_throttle_frac", "trim.initial_guess_long_stick_frac", "trim.initial_guess_alpha_deg"})
+    r.not_used(guess, "where the trim iteration starts; the converged trim does not depend on it");
   tc.true_airspeed_m_s = r.number(t, "true_airspeed_ft_s", "trim.true_airspeed_ft_s") * kFtToM;
   if (!(tc.true_airspeed_m_s > 0.0)) r.fail(t.get("true_airspeed_ft_s"), "trim.true_airspeed_ft_s must be positive");
   tc.position = s.initial.position;
@@ -68,6 +70,14 @@ void read_trim(const ScenarioReader& r, const toml::table& root, const Scenario&
     r.fail(t.get("body_rate_wrt_local_ned_deg_s"),
            "trim.body_rate_wrt_local_ned_deg_s must be [0, 0, 0]; the body-rate definition of the trim is the run "
            "setting --trim-definition");
+  r.not_used("trim.flight_path_angle_deg", "sixdof trims level flight (0 only)");
+  r.not_used("trim.sideslip_deg", "sixdof trims without sideslip (0 only)");
+  r.not_used("trim.body_rate_wrt_local_ned_deg_s", "the trim's body rate is the trim definition (grid.trim_definition)");
+  // The aircraft starts from its trim: the trim point is the initial condition.
+  const char* from_trim = "the F-16 starts from its trim; disperse the trim point (trim.true_airspeed_ft_s, "
+                          "trim.altitude_msl_ft, trim.heading_deg, initial.latitude_deg, initial.longitude_deg)";
+  for (const char* p : {"initial.altitude_msl_ft", "initial.velocity_ned_ft_s", "initial.euler_deg", "initial.body_rate_deg_s"})
+    r.not_used(p, from_trim);
 }
 
 void read_autopilot(const ScenarioReader& r, const toml::table& root, AircraftDefinition& a) {
@@ -89,9 +99,11 @@ void read_autopilot(const ScenarioReader& r, const toml::table& root, AircraftDe
   // to the trim condition and need not be given.
   ap.altitude_command_m = a.trim.position.h_m;
   ap.true_base_course_rad = a.trim.heading_rad;
-  if (t.get("engage_time_s"))
+  if (t.get("engage_time_s")) {
     require_zero(r, t, "engage_time_s", "autopilot.engage_time_s",
                  "the autopilot engages at t0; a later engagement is an [[events]] autopilot_engage");
+    r.not_used("autopilot.engage_time_s", "the autopilot engages at t0 (0 only)");
+  }
   if (ap.autopilot_on || t.get("altitude_msl_command_ft")) {
     ap.altitude_command_m = r.number(t, "altitude_msl_command_ft", "autopilot.altitude_msl_command_ft") * kFtToM;
     ap.eas_command_from_trim =
@@ -215,12 +227,13 @@ void read_aircraft_case(const ScenarioReader& r, const toml::table& root, Scenar
   if (r.number(veh, "moment_reference_percent_mac", "vehicle.moment_reference_percent_mac") != 35.0)
     r.fail(veh.get("moment_reference_percent_mac"),
            "vehicle.moment_reference_percent_mac: the F-16 inertia model fixes the moment reference centre at 35 % MAC");
+  r.not_used("vehicle.moment_reference_percent_mac", "the F-16 inertia model fixes the moment reference centre at 35 % MAC");
   s.aero_model = a->aero_model;
   s.inertia_model = a->inertia_model;
   read_trim(r, root, s, *a);
   read_autopilot(r, root, *a);
   read_events(r, root, *a);
-  s.aircraft = std::move(a);
+  s.kind = Aircraft{std::move(a)};
 }
 
 }  // namespace sixdof::reference

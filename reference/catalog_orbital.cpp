@@ -106,9 +106,13 @@ void read_orbital_environment(const ScenarioReader& r, const toml::table& root, 
   if (d.drag && d.atmosphere == OrbitalAtmosphere::Off)
     r.fail(e.get("drag"), "environment.drag = true needs an atmosphere (met2 or constant-density)");
   d.gravity_gradient_torque = r.boolean(e, "gravity_gradient_torque", "environment.gravity_gradient_torque");
+  if (d.atmosphere != OrbitalAtmosphere::Met2)
+    for (const char* p : {"environment.f107_sfu", "environment.f107_average_sfu", "environment.geomagnetic_ap"})
+      r.not_used(p, "an input of the MET thermosphere, which this case does not fly (atmosphere = \"met2\" only)");
+  if (!d.drag) r.not_used("environment.constant_density_kg_m3", "this case has no drag (environment.drag = false)");
 }
 
-void read_orbital_vehicle(const ScenarioReader& r, const toml::table& root, OrbitalDefinition& d) {
+void read_orbital_vehicle(const ScenarioReader& r, const toml::table& root, OrbitalDefinition& d, Scenario& s) {
   const toml::table& v = r.table(root, "vehicle", "vehicle");
   r.only_keys(v, {"name", "inertia", "drag_cd", "drag_area_m2", "inertia_overrides"}, "vehicle");
   d.vehicle_name = r.string(v, "name", "vehicle.name");
@@ -120,13 +124,7 @@ void read_orbital_vehicle(const ScenarioReader& r, const toml::table& root, Orbi
   } else if (v.get("drag_cd") || v.get("drag_area_m2")) {
     r.fail(v.get("drag_cd") ? v.get("drag_cd") : v.get("drag_area_m2"), "vehicle.drag_cd/drag_area_m2 given with drag = false");
   }
-  if (const toml::node* ov = v.get("inertia_overrides")) {
-    if (!ov->is_table()) r.fail(ov, "vehicle.inertia_overrides must be a table of varID = number");
-    for (const auto& [k, val] : *ov->as_table()) {
-      const std::string key(k.str());
-      d.inertia_overrides.emplace_back(key, r.number(*ov->as_table(), key.c_str(), "vehicle.inertia_overrides." + key));
-    }
-  }
+  read_model_overrides(r, v, "inertia_overrides", "vehicle", s.overrides.inertia);
 }
 
 void read_orbital_initial(const ScenarioReader& r, const toml::table& root, OrbitalDefinition& d) {
@@ -155,11 +153,14 @@ void read_orbital_initial(const ScenarioReader& r, const toml::table& root, Orbi
     // The inertial part is computed from the state; the xlsx figure stays information.
     d.rate_mode = OrbitalRateMode::LvlhHeld;
     d.w_LB_B_rad_s = w_LB;
+    r.not_used("initial.body_rate_wrt_inertial_in_lvlh_deg_s",
+               "information with body_rate_mode = \"lvlh-held\" (the rate follows from the orbit)");
   } else if (mode == "inertial") {
     d.rate_mode = OrbitalRateMode::Inertial;
     if (w_LB.norm() != 0.0)
       r.fail(i.get("body_rate_wrt_lvlh_deg_s"), "initial.body_rate_wrt_lvlh_deg_s must be zero with body_rate_mode = \"inertial\"");
     d.w_IB_L_rad_s = w_IL;
+    r.not_used("initial.body_rate_wrt_lvlh_deg_s", "0 with body_rate_mode = \"inertial\"");
   } else {
     r.fail(i.get("body_rate_mode"), "initial.body_rate_mode '" + mode + "': expected lvlh-held or inertial");
   }
@@ -170,25 +171,27 @@ void read_events(const ScenarioReader& r, const toml::table& root, double durati
   if (!ev) return;
   const toml::array* a = ev->as_array();
   if (!a) r.fail(ev, "'events' must be an array of tables ([[events]])");
-  for (const toml::node& n : *a) {
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    const toml::node& n = *a->get(i);
     const toml::table* t = n.as_table();
     if (!t) r.fail(&n, "each [[events]] entry must be a table");
-    r.only_keys(*t, {"kind", "start_s", "duration_s", "vector_body_N", "vector_body_N_m"}, "events");
+    const std::string ev = "events[" + std::to_string(i) + "]";
+    r.only_keys(*t, {"kind", "start_s", "duration_s", "vector_body_N", "vector_body_N_m"}, ev);
     BodyPulse p;
-    const std::string kind = r.string(*t, "kind", "events.kind");
+    const std::string kind = r.string(*t, "kind", ev + ".kind");
     if (kind == "force") {
       p.kind = BodyPulse::Kind::Force;
-      p.vector_B = r.vector3(*t, "vector_body_N", "events.vector_body_N");
+      p.vector_B = r.vector3(*t, "vector_body_N", ev + ".vector_body_N");
       if (t->get("vector_body_N_m")) r.fail(t->get("vector_body_N_m"), "a force event takes vector_body_N, not vector_body_N_m");
     } else if (kind == "torque") {
       p.kind = BodyPulse::Kind::Torque;
-      p.vector_B = r.vector3(*t, "vector_body_N_m", "events.vector_body_N_m");
+      p.vector_B = r.vector3(*t, "vector_body_N_m", ev + ".vector_body_N_m");
       if (t->get("vector_body_N")) r.fail(t->get("vector_body_N"), "a torque event takes vector_body_N_m, not vector_body_N");
     } else {
-      r.fail(t->get("kind"), "events.kind '" + kind + "': expected force or torque");
+      r.fail(t->get("kind"), ev + ".kind '" + kind + "': expected force or torque");
     }
-    p.start_s = r.number(*t, "start_s", "events.start_s");
-    const double dur = r.number(*t, "duration_s", "events.duration_s");
+    p.start_s = r.number(*t, "start_s", ev + ".start_s");
+    const double dur = r.number(*t, "duration_s", ev + ".duration_s");
     if (!(p.start_s >= 0.0) || !(dur > 0.0) || p.start_s + dur > duration_s)
       r.fail(t, "events: need 0 <= start_s, duration_s > 0 and the pulse inside the run");
     p.end_s = p.start_s + dur;
@@ -206,11 +209,12 @@ void read_orbital_case(const ScenarioReader& r, const toml::table& root, Scenari
   auto d = std::make_shared<OrbitalDefinition>();
   read_orbit(r, root, *d);
   read_orbital_environment(r, root, *d);
-  read_orbital_vehicle(r, root, *d);
+  read_orbital_vehicle(r, root, *d, s);
   read_orbital_initial(r, root, *d);
   read_events(r, root, s.duration_s, *d);
   d->integration_step_s = r.number(root, "integration_step_s", "integration_step_s");
   if (!(d->integration_step_s > 0.0)) r.fail(root.get("integration_step_s"), "integration_step_s must be positive");
+  r.not_used("integration_step_s", "the step is a grid axis (grid.step_s)");
   s.default_step_s = d->integration_step_s;
   if (root.get("output_euler_sequence")) {
     try {
@@ -229,7 +233,7 @@ void read_orbital_case(const ScenarioReader& r, const toml::table& root, Scenari
       d->log_constants.push_back(name);
     }
   }
-  s.orbital = std::move(d);
+  s.kind = Orbital{std::move(d)};
 }
 
 }  // namespace sixdof::reference

@@ -38,6 +38,13 @@ void read_rocket_case(const ScenarioReader& r, const toml::table& root, Scenario
                  positive(prop, "stage2_isp_s", "propulsion.stage2_isp_s"),
                  positive(prop, "stage2_propellant_kg", "propulsion.stage2_propellant_kg")};
   def->g0_for_mass_flow_m_s2 = positive(prop, "g0_for_mass_flow_m_s2", "propulsion.g0_for_mass_flow_m_s2");
+  // Thrust and Isp are set into the propulsion model (load_two_stage_rocket);
+  // these three are the models' own, copied here for the reader and checked.
+  for (int stage : {1, 2})
+    r.not_used("propulsion.stage" + std::to_string(stage) + "_propellant_kg",
+               "the inertia model's stg" + std::to_string(stage) + "igniteMass - stg" + std::to_string(stage) +
+                   "burnoutMass; disperse inertia.stg" + std::to_string(stage) + "burnoutMass (or igniteMass)");
+  r.not_used("propulsion.g0_for_mass_flow_m_s2", "a constant of the propulsion model's mass-flow equation");
 
   const toml::table& stg = r.table(root, "staging", "staging");
   r.only_keys(stg, {"stage1_ignition_time_s", "stage1_cutoff", "coast_after_stage1_burnout_s", "at_end_of_coast",
@@ -59,7 +66,7 @@ void read_rocket_case(const ScenarioReader& r, const toml::table& root, Scenario
   if (!a || a->size() != 2 || !a->get(0)->is_string() || !a->get(1)->is_string() ||
       a->get(0)->as_string()->get() != "drop-stage-1" || a->get(1)->as_string()->get() != "ignite-stage-2")
     r.fail(seq ? seq : &stg, "staging.at_end_of_coast must be [\"drop-stage-1\", \"ignite-stage-2\"]");
-  s.rocket = std::move(def);
+  s.kind = Rocket{std::move(def)};
 }
 
 }  // namespace sixdof::reference

@@ -65,7 +65,7 @@ GivenInitialState read_initial_state_file(const std::filesystem::path& file, con
       rd.fail(&t, "[initial_state.trim] holds a non-finite value");
     g.trim = tr;
   }
-  if (scenario.aircraft && !g.trim)
+  if (trims_at_start(scenario.kind) && !g.trim)
     rd.fail(&s, scenario.id + " is an aircraft case: [initial_state.trim] (pitch_rad, throttle_frac, long_stick_frac) is needed");
   return g;
 }

@@ -8,6 +8,7 @@
 #include <initializer_list>
 #include <sstream>
 #include <string>
+#include <vector>
 #include <toml++/toml.h>
 
 #include "core/math/types.hpp"
@@ -49,9 +50,14 @@ class ScenarioReader {
       // TOML allows nan and inf; no quantity of a scenario or spec is either.
       const double v = n->as_floating_point()->get();
       if (!std::isfinite(v)) fail(n, "'" + path + "' must be a finite number");
+      record(path, -1, v, true);
       return v;
     }
-    if (n->is_integer()) return static_cast<double>(n->as_integer()->get());
+    if (n->is_integer()) {
+      const double v = static_cast<double>(n->as_integer()->get());
+      record(path, -1, v, true);
+      return v;
+    }
     fail(n, "'" + path + "' must be a number");
   }
 
@@ -74,7 +80,42 @@ class ScenarioReader {
       else if (e.is_integer()) v[static_cast<int>(i)] = static_cast<double>(e.as_integer()->get());
       else fail(&e, "'" + path + "' element " + std::to_string(i) + " must be a finite number");
     }
+    for (int i = 0; i < 3; ++i) record(path, i, v[i], true);
     return v;
+  }
+
+  // A number the file may leave out: its value, or `absent` (recorded as the
+  // default a dispersion of it starts from).
+  double optional_number(const toml::table& t, const char* key, const std::string& path, double absent) const {
+    if (t.get(key)) return number(t, key, path);
+    record(path, -1, absent, false);
+    return absent;
+  }
+  Vector3 optional_vector3(const toml::table& t, const char* key, const std::string& path, const Vector3& absent) const {
+    if (t.get(key)) return vector3(t, key, path);
+    for (int i = 0; i < 3; ++i) record(path, i, absent[i], false);
+    return absent;
+  }
+
+  // The numbers read so far are listed in *parameters (Scenario::parameters);
+  // off (null) for files that are not scenarios.
+  void list_parameters_in(std::vector<ScenarioParameter>* parameters) { parameters_ = parameters; }
+  // A number (or every component of a vector) the reader took but the
+  // kind's flight does not use: listed as refused, with the reason.
+  void not_used(const std::string& path, const std::string& why) const {
+    if (!parameters_) return;
+    for (ScenarioParameter& p : *parameters_)
+      if (p.name == path || p.name.rfind(path + ".", 0) == 0) p.refused = why;
+  }
+  // The entries just recorded for `path` are inserted, when a dispersion adds
+  // them to a file without them, together with key = value in the same table.
+  void inserted_with(const std::string& path, const std::string& key, const std::string& value) const {
+    if (!parameters_) return;
+    for (ScenarioParameter& p : *parameters_)
+      if (p.name == path || p.name.rfind(path + ".", 0) == 0) {
+        p.inserted_with_key = key;
+        p.inserted_with_value = value;
+      }
   }
 
   // Every key of t must be in `allowed`: a misspelt key is an error, never ignored.
@@ -90,9 +131,46 @@ class ScenarioReader {
 
   const std::filesystem::path& file_;
   const toml::table& root_;
+
+ private:
+  // Component names of a 3-vector key, as the files write them (frames in
+  // the key names: _ned, euler, body_rate; everything else X, Y, Z).
+  static const char* axis_name(const std::string& path, int i) {
+    const std::string key = path.substr(path.rfind('.') == std::string::npos ? 0 : path.rfind('.') + 1);
+    static const char* const kBodyRate[] = {"p", "q", "r"};
+    static const char* const kEuler[] = {"roll", "pitch", "yaw"};
+    static const char* const kNed[] = {"N", "E", "D"};
+    static const char* const kXyz[] = {"X", "Y", "Z"};
+    if (key.find("body_rate") != std::string::npos && key.find("in_lvlh") == std::string::npos) return kBodyRate[i];
+    if (key.rfind("euler", 0) == 0) return kEuler[i];
+    if (key.find("_ned") != std::string::npos) return kNed[i];
+    return kXyz[i];
+  }
+  void record(const std::string& path, int component, double value, bool present) const {
+    if (!parameters_) return;
+    ScenarioParameter p;
+    p.name = component < 0 ? path : path + "." + axis_name(path, component);
+    const std::size_t dot = path.rfind('.');
+    p.table = dot == std::string::npos ? "" : path.substr(0, dot);
+    p.key = dot == std::string::npos ? path : path.substr(dot + 1);
+    p.component = component;
+    p.nominal = value;
+    p.present = present;
+    for (ScenarioParameter& q : *parameters_)
+      if (q.name == p.name) {  // read twice (a shared section): one entry
+        p.refused = q.refused;
+        q = p;
+        return;
+      }
+    parameters_->push_back(std::move(p));
+  }
+  std::vector<ScenarioParameter>* parameters_ = nullptr;
 };
 
 
+// vehicle.<key> = { varID = number, ... }: DAVE-ML overrides of the case file.
+void read_model_overrides(const ScenarioReader& r, const toml::table& t, const char* key, const std::string& path,
+                          std::vector<std::pair<std::string, double>>& out);
 // Sections every atmospheric case has: [environment] and [initial] (SI on return).
 void read_environment(const ScenarioReader& r, const toml::table& root, Scenario& s);
 void read_initial(const ScenarioReader& r, const toml::table& root, Scenario& s);

@@ -59,8 +59,10 @@ Choice atmosphere_choice(const std::string& form, const std::string& words) {
 std::vector<Choice> candidate_choices(const Scenario& scenario, const RunSettings& baseline) {
   if (baseline.step_from_scenario) throw std::invalid_argument("candidate_choices: the baseline step must be resolved");
   std::vector<Choice> c;
-  const bool orbital = scenario.orbital != nullptr;
-  if (!orbital) {
+  // Only choices of the axes the case's kind honours (flight_kind.hpp): a
+  // candidate that changes nothing would "explain" nothing at some cost.
+  const auto has = [&](RunAxis axis) { return honours(scenario.kind, axis); };
+  if (has(RunAxis::Atmosphere)) {
     c.push_back(atmosphere_choice("table-1000m", "atmosphere table, 1000 m breakpoints"));
     c.push_back(atmosphere_choice("table-500m", "atmosphere table, 500 m breakpoints"));
     c.push_back(atmosphere_choice("table-2000m", "atmosphere table, 2000 m breakpoints"));
@@ -76,10 +78,10 @@ std::vector<Choice> candidate_choices(const Scenario& scenario, const RunSetting
                      return true;
                    }});
   }
-  if (scenario.rocket) {
-    // Case 17 (docs/case17.md): what sits above 86 km, on top of any atmosphere
-    // choice (applied after it), and the J-dot omega term of Euler's equation.
-    // (Copies for the captures: clang 14 cannot capture structured bindings.)
+  // Case 17 (docs/case17.md): what sits above 86 km, on top of any atmosphere
+  // choice (applied after it), and the J-dot omega term of Euler's equation.
+  // (Copies for the captures: clang 14 cannot capture structured bindings.)
+  if (has(RunAxis::UpperAtmosphere)) {
     for (const auto& [above_choice, suffix, words] :
          {std::tuple{Above86km::Vacuum, "+vacuum-above-86km", "no atmosphere above 86 km (vacuum)"},
           std::tuple{Above86km::Isothermal, "+isothermal-above-86km", "isothermal atmosphere above 86 km"}}) {
@@ -89,6 +91,8 @@ std::vector<Choice> candidate_choices(const Scenario& scenario, const RunSetting
                      return true;
                    }});
     }
+  }
+  if (has(RunAxis::InertiaRateTerm)) {
     for (const auto& [k_choice, name, words] :
          {std::tuple{InertiaRateTerm::Half, "half", "inertia-rate term -1/2 J-dot omega in Euler's equation"},
           std::tuple{InertiaRateTerm::Full, "full", "inertia-rate term -J-dot omega in Euler's equation"}}) {
@@ -99,18 +103,21 @@ std::vector<Choice> candidate_choices(const Scenario& scenario, const RunSetting
                    }});
     }
   }
-  if (baseline.gravity_direction == GravityDirection::FullVector && scenario.gravitation == GravitationModel::J2)
+  if (has(RunAxis::GravityDirection) && baseline.gravity_direction == GravityDirection::FullVector &&
+      scenario.gravitation == GravitationModel::J2)
     c.push_back({"gravity", "--gravity-direction geocentric", "gravity along geocentric radius", [](Scenario&, RunSettings& s) {
                    s.gravity_direction = GravityDirection::GeocentricRadial;
                    return true;
                  }});
-  if (scenario.gravitation == GravitationModel::J2)
+  // The scenario's J2 Earth gravitation: the atmospheric kinds' (the orbital ones have their own field).
+  if (has(RunAxis::GravityDirection) && scenario.gravitation == GravitationModel::J2)
     c.push_back({"gravitation", "[environment] gravitation = \"inverse-square\"", "gravitation without J2 (inverse square)",
                  [](Scenario& sc, RunSettings&) {
                    sc.gravitation = GravitationModel::InverseSquare;
                    return true;
                  }});
-  c.push_back({"constants", "sweep --constants spreadsheet", "workbook constants (3.28084 ft/m, Earth rate 0.004178073 deg/s)",
+  if (has(RunAxis::Constants))
+    c.push_back({"constants", "sweep --constants spreadsheet", "workbook constants (3.28084 ft/m, Earth rate 0.004178073 deg/s)",
                [](Scenario& sc, RunSettings&) {
                  apply_constants_set(sc, ConstantsSet::Spreadsheet);
                  return true;
@@ -162,7 +169,7 @@ std::vector<Choice> candidate_choices(const Scenario& scenario, const RunSetting
                    return true;
                  }});
   }
-  if (scenario.aircraft && !is_adaptive(baseline.integrator)) {
+  if (has(RunAxis::ControlLaw) && !is_adaptive(baseline.integrator)) {
     // Control-law timing (docs/results.md, F-16 cases): sampled once per
     // integration step (the default), evaluated continuously, or sampled
     // every 2 steps (a control frame of twice the step).
@@ -188,7 +195,7 @@ std::vector<Choice> candidate_choices(const Scenario& scenario, const RunSetting
                    return true;
                  }});
   }
-  if (scenario.aircraft) {
+  if (has(RunAxis::TrimDefinition)) {
     for (TrimDefinition d : {TrimDefinition::ZeroInertialRate, TrimDefinition::FollowEarthCurvaturePitch,
                              TrimDefinition::HoldLocalLevel}) {
       if (d == baseline.trim_definition) continue;

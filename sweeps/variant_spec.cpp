@@ -1,7 +1,9 @@
 #include "sweeps/variant_spec.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <map>
 #include <mutex>
 #include <sstream>
@@ -51,7 +53,22 @@ std::vector<double> number_list(const ScenarioReader& r, const toml::table& t, c
 constexpr double kSpreadsheetLengthScale = 3.28084 * units::kFtToM;
 constexpr double kSpreadsheetOmega_rad_s = 0.004178073 * units::kDegToRad;
 
-// Nominal values of DAVE-ML constants, read once per (file, varID).
+// A model constant a dispersion names ("aero.CD"): its role and varID.
+struct ModelConstant {
+  ModelRole role;
+  std::string var_id;
+};
+std::optional<ModelConstant> model_constant_of(const std::string& p) {
+  for (ModelRole role : kModelRoles) {
+    const std::string prefix = std::string(model_role_prefix(role)) + ".";
+    if (p.rfind(prefix, 0) == 0) return ModelConstant{role, p.substr(prefix.size())};
+  }
+  return std::nullopt;
+}
+
+// Nominal values of DAVE-ML constants, read once per (file, varID). The
+// variable must be one a load can override (a constant or an input default):
+// a second load with the override checks that, and names the file if not.
 double model_constant(const std::filesystem::path& file, const std::string& var_id) {
   static std::mutex mutex;
   static std::map<std::pair<std::string, std::string>, double> cache;
@@ -61,55 +78,45 @@ double model_constant(const std::filesystem::path& file, const std::string& var_
   const daveml::Model m = daveml::Model::load(file);
   const std::vector<double> ws = m.make_workspace();
   const double v = ws[static_cast<std::size_t>(m.require(var_id))];
+  daveml::LoadOptions overridden;
+  overridden.overrides = {{var_id, v}};
+  daveml::Model::load(file, overridden);
   cache.emplace(key, v);
   return v;
 }
 
-double& ic_component(InitialConditions& ic, const std::string& p, double& unit_to_si) {
-  using units::kDegToRad;
-  using units::kFtToM;
-  struct Entry {
-    const char* name;
-    double InitialConditions::*scalar;
-    Vector3 InitialConditions::*vec;
-    int k;
-    double scale;
-  };
-  static const Entry kEntries[] = {
-      {"initial.altitude_msl_ft", nullptr, nullptr, 0, kFtToM},
-      {"initial.latitude_deg", nullptr, nullptr, 1, kDegToRad},
-      {"initial.longitude_deg", nullptr, nullptr, 2, kDegToRad},
-      {"initial.velocity_ned_ft_s.N", nullptr, &InitialConditions::v_EB_N_m_s, 0, kFtToM},
-      {"initial.velocity_ned_ft_s.E", nullptr, &InitialConditions::v_EB_N_m_s, 1, kFtToM},
-      {"initial.velocity_ned_ft_s.D", nullptr, &InitialConditions::v_EB_N_m_s, 2, kFtToM},
-      {"initial.body_rate_deg_s.p", nullptr, &InitialConditions::w_B_rad_s, 0, kDegToRad},
-      {"initial.body_rate_deg_s.q", nullptr, &InitialConditions::w_B_rad_s, 1, kDegToRad},
-      {"initial.body_rate_deg_s.r", nullptr, &InitialConditions::w_B_rad_s, 2, kDegToRad},
-  };
-  for (const Entry& e : kEntries) {
-    if (p != e.name) continue;
-    unit_to_si = e.scale;
-    if (e.vec) return (ic.*e.vec)[e.k];
-    if (e.k == 0) return ic.position.h_m;
-    return e.k == 1 ? ic.position.lat_rad : ic.position.lon_rad;
-  }
-  unit_to_si = kDegToRad;
-  if (p == "initial.euler_deg.roll") return ic.attitude_BN.roll_rad;
-  if (p == "initial.euler_deg.pitch") return ic.attitude_BN.pitch_rad;
-  if (p == "initial.euler_deg.yaw") return ic.attitude_BN.yaw_rad;
-  throw SpecError("unknown dispersion parameter '" + p + "'");
+// Why a model constant cannot be dispersed in this case, or "" when it can.
+std::string model_constant_refusal(const Scenario& s, const ModelConstant& c) {
+  const std::string prefix(model_role_prefix(c.role));
+  if (c.var_id.empty()) return "needs a varID after '" + prefix + ".'";
+  if (model_file(s, c.role).empty()) return "this kind of flight has no " + prefix + " model";
+  return set_by_scenario(s, c.role, c.var_id);
 }
 
-bool is_model_parameter(const std::string& p) { return p.rfind("aero.", 0) == 0 || p.rfind("inertia.", 0) == 0; }
-
-void check_parameter(const std::string& p) {
-  if (is_model_parameter(p)) {
-    if (p.find('.') + 1 >= p.size()) throw SpecError("dispersion parameter '" + p + "' needs a varID after the dot");
-    return;
+// "" when the case's flight uses the scenario number `name`; else the error.
+std::string scenario_number_refusal(const Scenario& s, const std::string& name) {
+  const ScenarioParameter* p = reference::find_parameter(s, name);
+  if (p && p->refused.empty()) return "";
+  std::ostringstream m;
+  if (p) {
+    m << "dispersion parameter '" << name << "' for case " << s.id << " cannot be dispersed: " << p->refused;
+    return m.str();
   }
-  InitialConditions ic;
-  double unit = 0.0;
-  ic_component(ic, p, unit);  // throws for an unknown name
+  m << "unknown dispersion parameter '" << name << "' for case " << s.id << ": not a number its "
+    << kind_name(s.kind) << " flight reads; it reads:";
+  for (const ScenarioParameter& q : s.parameters)
+    if (q.refused.empty()) m << " " << q.name;
+  m << "; and the constants of its models as";
+  for (ModelRole role : kModelRoles)
+    if (!model_file(s, role).empty()) m << " " << model_role_prefix(role) << ".<varID>";
+  return m.str();
+}
+
+// A grid value other than the default on an axis the case's kind does not honour.
+void check_axis(const Scenario& s, RunAxis axis, bool varied) {
+  if (varied && !honours(s.kind, axis))
+    throw SpecError("grid." + std::string(run_axis_name(axis)) + ": the " + std::string(kind_name(s.kind)) +
+                    " flight of case " + s.id + " does not use it (no value but the default applies to it)");
 }
 
 }  // namespace
@@ -131,7 +138,7 @@ void apply_constants_set(Scenario& s, ConstantsSet set) {
   if (s.earth.omega_rad_s != 0.0) s.earth.omega_rad_s = kSpreadsheetOmega_rad_s;
 }
 
-void validate(const VariantSpec& spec, const reference::Catalog& catalog) {
+void validate(const VariantSpec& spec, const reference::Catalog& catalog, const std::filesystem::path& data_dir) {
   if (spec.cases.empty()) throw SpecError("the spec names no case");
   for (const std::string& id : spec.cases) {
     const Scenario& s = catalog.find(id);
@@ -151,8 +158,40 @@ void validate(const VariantSpec& spec, const reference::Catalog& catalog) {
     if (lag < 0) throw SpecError("recording_lag_frames must be >= 0");
   if (spec.samples < 0) throw SpecError("monte_carlo.samples must be >= 0");
   if (spec.samples > 0 && spec.dispersions.empty()) throw SpecError("monte_carlo.samples > 0 but no dispersion");
+  // Every axis and every dispersion means something for every case it reaches.
+  for (const std::string& id : spec.cases) {
+    const Scenario& s = catalog.find(id);
+    bool atmosphere = false, upper = false;
+    for (const std::string& a : spec.atmospheres) {
+      const Atmosphere parsed = parse_atmosphere_form(a);
+      upper = upper || parsed.above_86km() != Above86km::Standard;
+      atmosphere = atmosphere || parsed.form() != Atmosphere::Form::Equations || parsed.sea_level() != SeaLevelSet::Standard;
+    }
+    check_axis(s, RunAxis::Atmosphere, atmosphere);
+    check_axis(s, RunAxis::UpperAtmosphere, upper);
+    check_axis(s, RunAxis::GravityDirection,
+               std::any_of(spec.gravity_directions.begin(), spec.gravity_directions.end(),
+                           [](const std::string& g) { return g != "full"; }));
+    check_axis(s, RunAxis::Constants, std::any_of(spec.constants.begin(), spec.constants.end(),
+                                                  [](const std::string& c) { return c != "si"; }));
+    for (const Dispersion& d : spec.dispersions) {
+      if (const auto c = model_constant_of(d.parameter)) {
+        std::string why = model_constant_refusal(s, *c);
+        if (why.empty()) {
+          try {
+            model_constant(data_dir / "models" / model_file(s, c->role), c->var_id);
+          } catch (const std::exception& e) {
+            why = e.what();
+          }
+        }
+        if (!why.empty())
+          throw SpecError("dispersion parameter '" + d.parameter + "' for case " + id + " cannot be dispersed: " + why);
+      } else if (const std::string why = scenario_number_refusal(s, d.parameter); !why.empty()) {
+        throw SpecError(why);
+      }
+    }
+  }
   for (const Dispersion& d : spec.dispersions) {
-    check_parameter(d.parameter);
     for (double v : {d.sigma, d.low, d.high, d.limit_sigma})
       if (!std::isfinite(v)) throw SpecError("dispersion of " + d.parameter + ": values must be finite");
     if (d.kind != Dispersion::Kind::Uniform && !(d.sigma > 0.0))
@@ -164,7 +203,8 @@ void validate(const VariantSpec& spec, const reference::Catalog& catalog) {
   }
 }
 
-VariantSpec read_variant_spec(const std::filesystem::path& file, const reference::Catalog& catalog) {
+VariantSpec read_variant_spec(const std::filesystem::path& file, const reference::Catalog& catalog,
+                              const std::filesystem::path& data_dir) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw SpecError(file.string() + ": cannot open variant spec");
   std::stringstream buf;
@@ -259,7 +299,7 @@ VariantSpec read_variant_spec(const std::filesystem::path& file, const reference
         spec.dispersions.push_back(disp);
       }
     }
-    validate(spec, catalog);
+    validate(spec, catalog, data_dir);
   } catch (const reference::ScenarioError& e) {
     const std::string what = e.what();
     if (what.rfind(file.string(), 0) == 0) throw SpecError(what);
@@ -324,7 +364,14 @@ double draw_delta(const VariantSpec& spec, std::size_t j, long sample) {
 
 std::pair<Scenario, RunSettings> materialize(const VariantSpec& spec, const Variant& v, const Scenario& nominal,
                                              const std::filesystem::path& data_dir) {
-  Scenario s = nominal;
+  // Scenario numbers first: the case file is read again by its kind's reader
+  // with the sample's values, so every number means what the file says it
+  // means (units, derived quantities such as the F-16's trim point).
+  std::vector<reference::ParameterEdit> edits;
+  for (std::size_t j = 0; j < spec.dispersions.size(); ++j)
+    if (v.deltas[j] != 0.0 && !model_constant_of(spec.dispersions[j].parameter))
+      edits.push_back({spec.dispersions[j].parameter, v.deltas[j]});
+  Scenario s = edits.empty() ? nominal : reference::load_scenario_with(nominal, edits);
   RunSettings rs;
   rs.integrator = integrator_from_name(v.integrator);
   rs.step_s = v.step_s;
@@ -335,33 +382,17 @@ std::pair<Scenario, RunSettings> materialize(const VariantSpec& spec, const Vari
   rs.gravity_direction = parse_gravity_direction(v.gravity_direction);
   rs.recording_lag_steps = v.recording_lag_frames;
   apply_constants_set(s, parse_constants_set(v.constants));
+  // Model constants: overrides of the model's value (or of the case file's own override).
   for (std::size_t j = 0; j < spec.dispersions.size(); ++j) {
-    const std::string& p = spec.dispersions[j].parameter;
+    const auto c = model_constant_of(spec.dispersions[j].parameter);
     const double delta = v.deltas[j];
-    if (delta == 0.0) continue;
-    if (is_model_parameter(p)) {
-      const bool aero = p.rfind("aero.", 0) == 0;
-      const std::string var = p.substr(p.find('.') + 1);
-      const std::filesystem::path model = data_dir / "models" / (aero ? s.aero_model : s.inertia_model);
-      auto& overrides = aero ? s.aero_overrides : s.inertia_overrides;
-      // The nominal is the case's own override if it has one, else the file's value.
-      double base = 0.0;
-      bool found = false;
-      for (auto& [id, value] : overrides)
-        if (id == var) {
-          base = value;
-          found = true;
-          value = base + delta;
-        }
-      if (!found) overrides.emplace_back(var, model_constant(model, var) + delta);
-    } else {
-      // Two statements: in `ic_component(..., unit) += delta * unit` C++17
-      // sequences the right side first, so it would read the unit before
-      // ic_component sets it (clang does; g++ 12 did not, which hid it).
-      double unit_to_si = 0.0;
-      double& component = ic_component(s.initial, p, unit_to_si);
-      component += delta * unit_to_si;
-    }
+    if (!c || delta == 0.0) continue;
+    auto& overrides = s.overrides.of(c->role);
+    const auto it = std::find_if(overrides.begin(), overrides.end(), [&](const auto& o) { return o.first == c->var_id; });
+    if (it != overrides.end())
+      it->second += delta;
+    else
+      overrides.emplace_back(c->var_id, model_constant(data_dir / "models" / model_file(s, c->role), c->var_id) + delta);
   }
   return {std::move(s), rs};
 }

@@ -33,7 +33,12 @@ void apply_constants_set(Scenario& scenario, ConstantsSet set);
 
 struct Dispersion {
   enum class Kind { Normal, Uniform, TruncatedNormal };
-  std::string parameter;  // e.g. "initial.euler_deg.pitch", "aero.CD", "inertia.XMASS"
+  // A number of the case's scenario file by its TOML path, vector components
+  // by axis name ("initial.euler_deg.pitch", "trim.altitude_msl_ft",
+  // "propulsion.stage1_thrust_N", "environment.wind_ned_ft_s.E"), or a
+  // constant of one of its DAVE-ML models ("aero.CD", "inertia.XMASS",
+  // "prop.<varID>", "control.<varID>"). Deltas in the file's unit.
+  std::string parameter;
   Kind kind = Kind::Normal;
   double sigma = 0.0;        // Normal, TruncatedNormal (in the parameter's unit)
   double low = 0.0, high = 0.0;  // Uniform bounds of the perturbation
@@ -60,9 +65,16 @@ struct VariantSpec {
 };
 
 // Reads a spec file; cases "all" means every runnable case of the catalog.
-VariantSpec read_variant_spec(const std::filesystem::path& file, const reference::Catalog& catalog);
-// Checks every value of a spec built in code (CLI options) the same way.
-void validate(const VariantSpec& spec, const reference::Catalog& catalog);
+// Validated (validate) before it is returned.
+VariantSpec read_variant_spec(const std::filesystem::path& file, const reference::Catalog& catalog,
+                              const std::filesystem::path& data_dir);
+// Checks every value of a spec, read or built in code (CLI options): each
+// grid value is one the case's kind honours (flight_kind.hpp) and each
+// dispersion names a number that the case's flight uses, a scenario number
+// (Scenario::parameters) or a constant of one of its DAVE-ML models (read
+// from <data_dir>/models to check the varID). SpecError naming the case and
+// the parameter otherwise.
+void validate(const VariantSpec& spec, const reference::Catalog& catalog, const std::filesystem::path& data_dir);
 
 struct Variant {
   std::size_t index = 0;
@@ -85,10 +97,11 @@ std::vector<Variant> expand(const VariantSpec& spec);
 // (seed, sample, j).
 double draw_delta(const VariantSpec& spec, std::size_t j, long sample);
 
-// The scenario and settings one variant runs with. Scenario-level
-// dispersions (initial conditions) are applied to the copy; model constants
-// (aero.X, inertia.X) become DAVE-ML overrides of the nominal value read from
-// the model file (so data_dir is needed).
+// The scenario and settings one variant runs with. Scenario numbers are
+// applied by reading the case file again with the sample's values
+// (reference::load_scenario_with); model constants (aero.X, inertia.X, ...)
+// become DAVE-ML overrides of the nominal value read from the model file (so
+// data_dir is needed).
 std::pair<Scenario, RunSettings> materialize(const VariantSpec& spec, const Variant& v, const Scenario& nominal,
                                              const std::filesystem::path& data_dir);
 

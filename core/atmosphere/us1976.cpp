@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/math/units.hpp"
 
@@ -141,7 +142,32 @@ Atmosphere Atmosphere::with_above_86km(Above86km above) const {
   return a;
 }
 
+AtmosphereState AtmospherePerturbation::apply(AtmosphereState s) const {
+  if (s.temperature_K > 0.0 && temperature_offset_K != 0.0) {
+    const double T = s.temperature_K + temperature_offset_K;
+    if (!(T > 0.0)) throw std::invalid_argument("atmosphere temperature offset leaves a temperature <= 0 K");
+    s.density_kg_m3 *= s.temperature_K / T;
+    s.speed_of_sound_m_s *= std::sqrt(T / s.temperature_K);
+    s.temperature_K = T;
+  }
+  s.density_kg_m3 *= density_factor;
+  return s;
+}
+
+Atmosphere Atmosphere::with_perturbation(const AtmospherePerturbation& p) const {
+  if (!(p.density_factor > 0.0) || !std::isfinite(p.density_factor) || !std::isfinite(p.temperature_offset_K))
+    throw std::invalid_argument("atmosphere perturbation: density_factor must be positive, temperature_offset_K finite");
+  Atmosphere a = *this;
+  a.perturbation_ = p;
+  return a;
+}
+
 AtmosphereState Atmosphere::at(double h_m) const {
+  if (perturbation_.nominal()) return unperturbed(h_m);
+  return perturbation_.apply(unperturbed(h_m));
+}
+
+AtmosphereState Atmosphere::unperturbed(double h_m) const {
   if (h_m > us1976::kLowerTopAltitude_m && above_ != Above86km::Standard && h_m <= us1976::kMaxAltitude_m) {
     if (above_ == Above86km::Vacuum) return {0.0, 0.0, 0.0, 0.0};
     // Isothermal continuation of the top layer (eq. 33b with L = 0 from 86 km).
@@ -182,6 +208,8 @@ std::string Atmosphere::description() const {
   if (above_ == Above86km::Isothermal) s << ", isothermal above 86 km";
   if (sea_level_ == SeaLevelSet::EnglishHandbook)
     s << ", English sea-level constants (2116.22 lbf/ft2, 0.0023769 slug/ft3, 518.67 R, 32.17405 ft/s2)";
+  if (perturbation_.temperature_offset_K != 0.0) s << ", temperature offset " << perturbation_.temperature_offset_K << " K";
+  if (perturbation_.density_factor != 1.0) s << ", density factor " << perturbation_.density_factor;
   return s.str();
 }
 

@@ -111,6 +111,18 @@ enum class Above86km { Standard, Vacuum, Isothermal };
 // the constants' ~1e-6 relative, far below what any case there resolves).
 enum class SeaLevelSet { Standard, EnglishHandbook };
 
+// A day that is not the standard one, for Monte-Carlo studies: the air is
+// temperature_offset_K warmer at every altitude with the standard pressure
+// profile kept (so density follows the gas law, rho T = const at a given
+// pressure, and the speed of sound goes with sqrt(T)), then its density is
+// scaled by density_factor. Nominal (1, 0): the model is untouched.
+struct AtmospherePerturbation {
+  double density_factor = 1.0;
+  double temperature_offset_K = 0.0;
+  bool nominal() const { return density_factor == 1.0 && temperature_offset_K == 0.0; }
+  AtmosphereState apply(AtmosphereState s) const;
+};
+
 class Atmosphere {
  public:
   enum class Form { Equations, Table };
@@ -124,22 +136,27 @@ class Atmosphere {
   Atmosphere with_above_86km(Above86km above) const;
   // The same model (form, breakpoints) with another sea-level constant set.
   Atmosphere with_sea_level(SeaLevelSet set) const;
+  // The same model on a perturbed day (AtmospherePerturbation).
+  Atmosphere with_perturbation(const AtmospherePerturbation& p) const;
 
   AtmosphereState at(double h_geometric_m) const;
   Form form() const { return form_; }
   Above86km above_86km() const { return above_; }
   SeaLevelSet sea_level() const { return sea_level_; }
+  const AtmospherePerturbation& perturbation() const { return perturbation_; }
   // The hydrostatic layers' bases and constants this model uses up to 86 km.
   const us1976::LayerBases& layer_bases() const { return bases_; }
   std::string description() const;
 
  private:
+  AtmosphereState unperturbed(double h_m) const;
   AtmosphereState tabulated(double h_m) const;
   AtmosphereState exact(double h_m) const;  // the equations with this model's constants
   void fill_table();
   Form form_ = Form::Equations;
   Above86km above_ = Above86km::Standard;
   SeaLevelSet sea_level_ = SeaLevelSet::Standard;
+  AtmospherePerturbation perturbation_;
   us1976::LayerBases bases_ = us1976::make_layer_bases(us1976::kStandardConstants);
   std::vector<double> z_m_;
   std::vector<AtmosphereState> states_;

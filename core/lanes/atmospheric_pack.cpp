@@ -69,8 +69,10 @@ bool lane_eligible(const Scenario& s, const RunSettings& settings) {
   const IntegratorKind k = settings.integrator;
   const bool fixed_explicit = k == IntegratorKind::Euler || k == IntegratorKind::Rk2Heun || k == IntegratorKind::Rk3 ||
                               k == IntegratorKind::Rk4 || k == IntegratorKind::AdamsBashforthMoulton4;
-  return s.runnable && s.category == "atmospheric" && !s.aircraft && !s.orbital && !s.rocket && fixed_explicit &&
-         settings.recording_lag_steps == 0 && !settings.stop_outside_tables;  // no per-lane excursion slot
+  // The kernels model the standard day only (no atmosphere perturbation) and
+  // have no per-lane excursion slot (stop_outside_tables).
+  return s.runnable && runs_in_lanes(s.kind) && s.atmosphere_perturbation.nominal() && fixed_explicit &&
+         settings.recording_lag_steps == 0 && !settings.stop_outside_tables;
 }
 
 bool lane_compatible(const Scenario& a, const Scenario& b) {
@@ -99,9 +101,15 @@ PackEnvironment pack_environment(const Scenario& scenario, const RunSettings& se
   e.j2_coefficient = g.j2;
   e.r_ref_m = g.r_ref_m;
   const WindModel& w = scenario.wind;
-  e.wind = w.kind == WindModel::Kind::Steady        ? PackWind::Steady
-           : w.kind == WindModel::Kind::LinearShear ? PackWind::LinearShear
-                                                    : PackWind::None;
+  // Exhaustive: a new wind kind is a compile-time warning here, never "no wind".
+  e.wind = [&] {
+    switch (w.kind) {
+      case WindModel::Kind::None: return PackWind::None;
+      case WindModel::Kind::Steady: return PackWind::Steady;
+      case WindModel::Kind::LinearShear: return PackWind::LinearShear;
+    }
+    throw std::logic_error("pack_environment: unknown wind kind");
+  }();
   for (int i = 0; i < 3; ++i) e.wind_N_m_s[i] = w.steady_N_m_s[i];
   e.wind_east_at_msl_m_s = w.east_at_msl_m_s;
   e.wind_east_per_m_1_s = w.east_per_m_1_s;

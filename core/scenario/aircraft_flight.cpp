@@ -12,9 +12,10 @@
 
 namespace sixdof {
 
-AircraftModel load_aircraft_model(const AircraftDefinition& def, const std::filesystem::path& data_dir,
+AircraftModel load_aircraft_model(const Scenario& scenario, const std::filesystem::path& data_dir,
                                   const std::vector<std::pair<std::string, double>>& control_law_overrides,
                                   bool stop_outside_tables) {
+  const AircraftDefinition& def = scenario.aircraft();
   const std::filesystem::path models = data_dir / "models";
   AircraftModelFiles f;
   f.aero = models / def.aero_model;
@@ -22,16 +23,21 @@ AircraftModel load_aircraft_model(const AircraftDefinition& def, const std::file
   f.inertia = models / def.inertia_model;
   f.control_law = models / (def.control_law == ControlLaw::Control ? def.control_model : def.gnc_model);
   f.cg_percent_mac = def.cg_percent_mac;
-  f.control_law_overrides = control_law_overrides;
+  f.aero_overrides = scenario.overrides.aero;
+  f.propulsion_overrides = scenario.overrides.propulsion;
+  f.inertia_overrides = scenario.overrides.inertia;
+  // The scenario's own first, then the caller's (the design references from the trim).
+  f.control_law_overrides = scenario.overrides.control;
+  f.control_law_overrides.insert(f.control_law_overrides.end(), control_law_overrides.begin(), control_law_overrides.end());
   f.stop_outside_tables = stop_outside_tables;
   return AircraftModel::load(f);
 }
 
 AircraftFlight::AircraftFlight(const Scenario& scenario, const AircraftModel& model, const RunSettings& settings)
     : scenario_(scenario),
-      def_(*scenario.aircraft),
+      def_(scenario.aircraft()),
       model_(model),
-      atmosphere_(settings.atmosphere),
+      atmosphere_(settings.atmosphere.with_perturbation(scenario.atmosphere_perturbation)),
       ws_(model.make_workspace()) {
   const bool single_step = settings.integrator == IntegratorKind::Euler ||
                            settings.integrator == IntegratorKind::Rk2Heun ||
@@ -49,10 +55,10 @@ AircraftFlight::AircraftFlight(const Scenario& scenario, const AircraftModel& mo
   } else if (!settings.control_law_continuous && single_step) {
     control_frame_s_ = settings.step_s;
   }
-  gravity_.model = scenario.gravitation;
-  gravity_.direction = settings.gravity_direction;
-  // Equivalent airspeed is referred to the sea-level density of the atmosphere in use.
-  rho_sea_level_kg_m3_ = atmosphere_.at(0.0).density_kg_m3;
+  gravity_ = gravity_field(scenario, settings);
+  // Equivalent airspeed is referred to the sea-level density of the atmosphere
+  // model in use (its constant set), not of a dispersed day's air.
+  rho_sea_level_kg_m3_ = settings.atmosphere.at(0.0).density_kg_m3;
   inertia_inv_B_ = model.mass().inertia_B_kg_m2.inverse();
   if (scenario.given_initial)
     use_given_trim(*scenario.given_initial, settings.trim_definition);
@@ -309,9 +315,8 @@ void AircraftFlight::apply_event(double t, State13& x) {
 }
 
 RunResult simulate_aircraft(const Scenario& scenario, const RunSettings& settings, const std::filesystem::path& data_dir) {
-  if (!scenario.aircraft) throw std::invalid_argument(scenario.id + ": not an aircraft case");
-  const AircraftDefinition& def = *scenario.aircraft;
-  AircraftModel model = load_aircraft_model(def, data_dir, {}, settings.stop_outside_tables);
+  const AircraftDefinition& def = scenario.aircraft();
+  AircraftModel model = load_aircraft_model(scenario, data_dir, {}, settings.stop_outside_tables);
   RunResult failed;
   failed.ok = false;
   try {
@@ -323,7 +328,7 @@ RunResult simulate_aircraft(const Scenario& scenario, const RunSettings& setting
       // In the control law's units (deg, kt): DAVE-ML values are written at the model boundary.
       using units::kKnotToMPerS;
       using units::kRadToDeg;
-      model = load_aircraft_model(def, data_dir,
+      model = load_aircraft_model(scenario, data_dir,
                                   {{"designAngleOfAttack", tr.alpha_rad * kRadToDeg},
                                    {"designEulerAngle_Pitch", tr.pitch_rad * kRadToDeg},
                                    {"designEquivalentAirspeed", tr.eas_m_s / kKnotToMPerS}},

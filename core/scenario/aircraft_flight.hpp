@@ -24,8 +24,10 @@
 
 namespace sixdof {
 
-// stop_outside_tables: daveml::LoadOptions::stop_outside_tables for the aero and propulsion tables.
-AircraftModel load_aircraft_model(const AircraftDefinition& def, const std::filesystem::path& data_dir,
+// The scenario's five models with its overrides (Scenario::overrides), then
+// control_law_overrides on top. stop_outside_tables:
+// daveml::LoadOptions::stop_outside_tables for the aero and propulsion tables.
+AircraftModel load_aircraft_model(const Scenario& scenario, const std::filesystem::path& data_dir,
                                   const std::vector<std::pair<std::string, double>>& control_law_overrides = {},
                                   bool stop_outside_tables = false);
 

@@ -12,16 +12,6 @@ namespace sixdof {
 namespace {
 
 std::string gravitation_in_words(const Scenario& s, const RunSettings& settings) {
-  if (s.orbital) {
-    const OrbitalDefinition& d = *s.orbital;
-    std::string g = d.gravity == OrbitalGravity::InverseSquare
-                        ? std::string("inverse square")
-                        : std::to_string(d.gravity_degree) + "x" + std::to_string(d.gravity_degree) +
-                              " spherical harmonics (" + d.gravity_field_file + ")";
-    if (d.sun_gravity) g += " + Sun";
-    if (d.moon_gravity) g += " + Moon";
-    return g;
-  }
   std::string g = s.gravitation == GravitationModel::J2 ? "J2" : "inverse square";
   if (settings.gravity_direction == GravityDirection::GeocentricRadial) g += ", along the geocentric radius";
   return g;
@@ -56,72 +46,46 @@ std::string iso_utc(const CalendarUtc& c) {
 
 }  // namespace
 
+void report_orbital_initial_state(const Scenario& scenario, const OrbitalDefinition& def,
+                                  const std::filesystem::path& data_dir, InitialStateReport& r) {
+  r.gravitation = def.gravity == OrbitalGravity::InverseSquare
+                      ? std::string("inverse square")
+                      : std::to_string(def.gravity_degree) + "x" + std::to_string(def.gravity_degree) +
+                            " spherical harmonics (" + def.gravity_field_file + ")";
+  if (def.sun_gravity) r.gravitation += " + Sun";
+  if (def.moon_gravity) r.gravitation += " + Moon";
+  const OrbitalModels m = load_orbital_models(scenario, data_dir);
+  const OrbitalFlight flight(def, m,
+                             scenario.given_initial ? std::optional<State13>(scenario.given_initial->x) : std::nullopt);
+  r.x = flight.initial_state();
+  r.earth = flight.ellipsoid();
+  r.earth.mu_m3_s2 = def.gm_m3_s2;
+  r.earth.j2 = 0.0;  // the zonal terms are in the harmonic field, not a separate J2
+  if (def.sun_gravity) r.sun_gm_m3_s2 = def.sun_gm_m3_s2;
+  if (def.moon_gravity) r.moon_gm_m3_s2 = def.moon_gm_m3_s2;
+  const EarthOrientationState eo = flight.earth_orientation().at(0.0);
+  r.R_EI = eo.R_EI;
+  r.earth_rotation_angle_rad = eo.gast_rad;
+  r.gmst_rad = eo.gmst_rad;
+  r.epoch_utc = iso_utc(def.epoch_utc);
+  const JulianDate tt = flight.earth_orientation().time().tt(0.0);
+  r.jd_tt = tt.jd1 + tt.jd2;
+  const Matrix3 R_BI = StateView::q_IB(r.x).toRotationMatrix().transpose();
+  r.R_IB = R_BI.transpose();
+  const Matrix3 R_LI = dcm_lvlh_from_inertial(StateView::r_EB_I(r.x), StateView::v_EB_I(r.x));
+  r.euler_BL_sequence = def.attitude_sequence;
+  r.euler_BL = euler_from_dcm(def.attitude_sequence, R_BI * R_LI.transpose());
+}
+
 InitialStateReport initial_state_report(const Scenario& scenario, const RunSettings& settings,
                                         const std::filesystem::path& data_dir) {
   InitialStateReport r;
   r.case_id = scenario.id;
   r.earth = scenario.earth;
   r.gravitation = gravitation_in_words(scenario, settings);
-  const std::filesystem::path models = data_dir / "models";
-  Matrix3 R_BI;
-  if (scenario.orbital) {
-    const OrbitalDefinition& def = *scenario.orbital;
-    r.flight = "orbital";
-    const OrbitalModels m = load_orbital_models(def, data_dir);
-    const OrbitalFlight flight(def, m,
-                               scenario.given_initial ? std::optional<State13>(scenario.given_initial->x)
-                                                      : std::nullopt);
-    r.x = flight.initial_state();
-    r.earth = flight.ellipsoid();
-    r.earth.mu_m3_s2 = def.gm_m3_s2;
-    r.earth.j2 = 0.0;  // the zonal terms are in the harmonic field, not a separate J2
-    if (def.sun_gravity) r.sun_gm_m3_s2 = def.sun_gm_m3_s2;
-    if (def.moon_gravity) r.moon_gm_m3_s2 = def.moon_gm_m3_s2;
-    const EarthOrientationState eo = flight.earth_orientation().at(0.0);
-    r.R_EI = eo.R_EI;
-    r.earth_rotation_angle_rad = eo.gast_rad;
-    r.gmst_rad = eo.gmst_rad;
-    r.epoch_utc = iso_utc(def.epoch_utc);
-    const JulianDate tt = flight.earth_orientation().time().tt(0.0);
-    r.jd_tt = tt.jd1 + tt.jd2;
-    R_BI = StateView::q_IB(r.x).toRotationMatrix().transpose();
-    const Matrix3 R_LI = dcm_lvlh_from_inertial(StateView::r_EB_I(r.x), StateView::v_EB_I(r.x));
-    r.euler_BL_sequence = def.attitude_sequence;
-    r.euler_BL = euler_from_dcm(def.attitude_sequence, R_BI * R_LI.transpose());
-    fill_frames(r, R_BI);
-    return r;
-  }
-
-  // Atmospheric flights: ECI and ECEF coincide at t = 0; the observation gives
-  // the wind through the air-relative velocity.
-  Observation o;
-  if (scenario.aircraft) {
-    r.flight = "aircraft";
-    const AircraftModel model = load_aircraft_model(*scenario.aircraft, data_dir);
-    AircraftFlight flight(scenario, model, settings);
-    r.x = flight.initial_state();
-    o = flight.observe(0.0, r.x);
-    r.trim = flight.trim();
-    r.trim_given = scenario.given_initial.has_value();
-  } else if (scenario.rocket) {
-    r.flight = "rocket";
-    const TwoStageRocket rocket = TwoStageRocket::load(models / scenario.aero_model, models / scenario.inertia_model,
-                                                       models / scenario.rocket->propulsion_model);
-    RocketFlight flight(scenario, rocket, settings);
-    const RocketFlight::State x = flight.initial_state();
-    r.x = x.head<13>();
-    o = flight.observe(0.0, x);
-  } else {
-    r.flight = "atmospheric";
-    const Vehicle vehicle = load_vehicle(scenario, data_dir);
-    AtmosphericFlight flight(scenario, vehicle, settings);
-    r.x = flight.initial_state();
-    o = flight.observe(0.0, r.x);
-  }
-  r.R_EI = Matrix3::Identity();
-  r.earth_rotation_angle_rad = 0.0;
-  r.wind_N = o.v_EB_N - o.R_BN.transpose() * o.air.v_air_B_m_s;
-  fill_frames(r, o.R_BI);
+  // The kind builds its own flight and fills x, R_EI, R_IB and the wind (flight_kind.cpp).
+  report_initial_state(scenario, settings, data_dir, r);
+  fill_frames(r, r.R_IB.transpose());
   return r;
 }
 

@@ -69,4 +69,9 @@ struct InitialStateReport {
 InitialStateReport initial_state_report(const Scenario& scenario, const RunSettings& settings,
                                         const std::filesystem::path& data_dir);
 
+// The orbital kind's part of the report: its flight's state, Earth
+// orientation at the epoch and the attitude w.r.t. LVLH (report_initial_state).
+void report_orbital_initial_state(const Scenario& scenario, const OrbitalDefinition& def,
+                                  const std::filesystem::path& data_dir, InitialStateReport& report);
+
 }  // namespace sixdof

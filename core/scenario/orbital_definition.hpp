@@ -1,6 +1,6 @@
 // The definition of an orbital check case (NESC 2015 orbital set = JEOD
 // SIM_dyncomp, ORBITAL_CASES.md), in SI, as reference/catalog_orbital.cpp
-// reads it from reference/cases/orbit-*.toml. Held by Scenario::orbital.
+// reads it from reference/cases/orbit-*.toml. Held by Scenario::kind (Orbital).
 #pragma once
 #include <string>
 #include <utility>
@@ -52,8 +52,7 @@ struct OrbitalDefinition {
 
   // Vehicle
   std::string vehicle_name;
-  std::string inertia_model;          // DAVE-ML, relative to <data>/models/
-  std::vector<std::pair<std::string, double>> inertia_overrides;  // varID = value (file units)
+  std::string inertia_model;          // DAVE-ML, relative to <data>/models/ (overrides: Scenario::overrides)
 
   // Initial state (J2000) and attitude w.r.t. LVLH
   Vector3 r_EB_I_m = Vector3::Zero(), v_EB_I_m_s = Vector3::Zero();

@@ -45,10 +45,11 @@ PlanetaryConstants constants_of(const OrbitalDefinition& d) {
 
 }  // namespace
 
-OrbitalModels load_orbital_models(const OrbitalDefinition& d, const std::filesystem::path& data_dir) {
+OrbitalModels load_orbital_models(const Scenario& scenario, const std::filesystem::path& data_dir) {
+  const OrbitalDefinition& d = scenario.orbital();
   const std::filesystem::path models = data_dir / "models";
   OrbitalModels m;
-  m.mass = load_mass_properties(models / d.inertia_model, d.inertia_overrides);
+  m.mass = load_mass_properties(models / d.inertia_model, scenario.overrides.inertia);
   if (d.gravity == OrbitalGravity::SphericalHarmonics)
     m.harmonics = std::make_shared<const SphericalHarmonicGravity>(read_gravity_coefficients(
         models / d.gravity_field_file, d.gravity_degree, d.gm_m3_s2, d.equatorial_radius_m));
@@ -207,9 +208,8 @@ void OrbitalFlight::record(TimeHistory& h, double t, const State13& x) const {
 
 RunResult simulate_orbital(const Scenario& scenario, const RunSettings& settings,
                            const std::filesystem::path& data_dir) {
-  if (!scenario.orbital) throw std::invalid_argument(scenario.id + ": not an orbital scenario");
-  const OrbitalDefinition& def = *scenario.orbital;
-  const OrbitalModels models = load_orbital_models(def, data_dir);
+  const OrbitalDefinition& def = scenario.orbital();
+  const OrbitalModels models = load_orbital_models(scenario, data_dir);
   OrbitalFlight flight(def, models,
                        scenario.given_initial ? std::optional<State13>(scenario.given_initial->x) : std::nullopt);
   return run_flight(flight, scenario.duration_s, scenario.record_interval_s, settings, flight.make_history());

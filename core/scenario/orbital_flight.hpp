@@ -50,7 +50,7 @@ struct OrbitalModels {
   std::shared_ptr<const SphericalHarmonicGravity> harmonics;  // null for inverse square
   std::shared_ptr<const Ephemeris> ephemeris;                 // null when no third body is on
 };
-OrbitalModels load_orbital_models(const OrbitalDefinition& def, const std::filesystem::path& data_dir);
+OrbitalModels load_orbital_models(const Scenario& scenario, const std::filesystem::path& data_dir);
 
 // Everything derived from the state at one instant (SI, frames in the names).
 struct OrbitalObservation {
@@ -110,7 +110,7 @@ class OrbitalFlight {
   Vector3 active_torque_B_ = Vector3::Zero();
 };
 
-// Integrates an orbital scenario (scenario.orbital) from 0 to duration_s.
+// Integrates an orbital scenario (Scenario::orbital()) from 0 to duration_s.
 RunResult simulate_orbital(const Scenario& scenario, const RunSettings& settings,
                            const std::filesystem::path& data_dir);
 

@@ -20,8 +20,10 @@ const char* inertia_rate_term_name(InertiaRateTerm k) {
 }
 namespace {
 
-// The scenario's [propulsion] numbers must be the DMLs' (they are copied there
-// for the reader of the case file); 1e-12 relative allows only rounding.
+// The rocket as loaded must fly the scenario's [propulsion] numbers: thrust
+// and Isp are set from the scenario (load_two_stage_rocket), the propellant
+// masses and the mass-flow g0 are the models' own, copied into the scenario
+// for its reader. 1e-12 relative allows only rounding.
 void check_same(const char* what, double scenario_value, double model_value, const std::string& file) {
   if (!(std::abs(scenario_value - model_value) <= 1e-12 * std::abs(model_value))) {
     std::ostringstream m;
@@ -35,11 +37,11 @@ void check_same(const char* what, double scenario_value, double model_value, con
 RocketFlight::RocketFlight(const Scenario& scenario, const TwoStageRocket& rocket, const RunSettings& settings,
                            const RocketOptions& options)
     : scenario_(scenario),
-      def_(*scenario.rocket),
+      def_(scenario.rocket()),
       rocket_(rocket),
       options_(options),
       gravity_(gravity_field(scenario, settings)),
-      atmosphere_(settings.atmosphere),
+      atmosphere_(settings.atmosphere.with_perturbation(scenario.atmosphere_perturbation)),
       ws_(rocket.make_workspace()) {
   const std::string prop_file = def_.propulsion_model;
   const PropulsionOutput p1 = rocket_.propulsion(true, false, ws_);
@@ -148,13 +150,23 @@ Observation RocketFlight::observe(double t, const State& x) {
 
 void RocketFlight::record(TimeHistory& h, double t, const State& x) { record_nesc_atmospheric(h, observe(t, x)); }
 
+TwoStageRocket load_two_stage_rocket(const Scenario& scenario, const std::filesystem::path& data_dir,
+                                     bool stop_outside_tables) {
+  const RocketDefinition& def = scenario.rocket();
+  const std::filesystem::path models = data_dir / "models";
+  TwoStageRocket::Overrides prop = {{kRocketScenarioBoundPropVars[0], def.stage1.thrust_N},
+                                    {kRocketScenarioBoundPropVars[1], def.stage2.thrust_N},
+                                    {kRocketScenarioBoundPropVars[2], def.stage1.isp_s},
+                                    {kRocketScenarioBoundPropVars[3], def.stage2.isp_s}};
+  prop.insert(prop.end(), scenario.overrides.propulsion.begin(), scenario.overrides.propulsion.end());
+  return TwoStageRocket::load(models / scenario.aero_model, models / scenario.inertia_model,
+                              models / def.propulsion_model, stop_outside_tables, scenario.overrides.aero,
+                              scenario.overrides.inertia, prop);
+}
+
 RunResult simulate_rocket(const Scenario& scenario, const RunSettings& settings, const std::filesystem::path& data_dir,
                           const RocketOptions& options) {
-  if (!scenario.rocket) throw std::invalid_argument(scenario.id + ": not a rocket scenario");
-  const std::filesystem::path models = data_dir / "models";
-  const TwoStageRocket rocket = TwoStageRocket::load(models / scenario.aero_model, models / scenario.inertia_model,
-                                                     models / scenario.rocket->propulsion_model,
-                                                     settings.stop_outside_tables);
+  const TwoStageRocket rocket = load_two_stage_rocket(scenario, data_dir, settings.stop_outside_tables);
   RocketFlight flight(scenario, rocket, settings, options);
   return run_flight(flight, scenario.duration_s, scenario.record_interval_s, settings,
                     make_nesc_atmospheric_history());

@@ -73,7 +73,16 @@ class RocketFlight {
   Matrix3 dJ_dused1_, dJ_dused2_;  // inertia slope per kg of propellant (the model is linear)
 };
 
-// Loads the three DMLs from <data>/models/ and runs the scenario.
+// The three DMLs from <data>/models/ with the scenario's overrides. The
+// scenario's stage thrusts and specific impulses ([propulsion]) are the
+// propulsion model's stg1maxThrust, stg2maxThrust, stg1isp and stg2isp: set
+// from the scenario, so that dispersing them in the scenario moves the run.
+TwoStageRocket load_two_stage_rocket(const Scenario& scenario, const std::filesystem::path& data_dir,
+                                     bool stop_outside_tables = false);
+// The propulsion-model varIDs the scenario's [propulsion] numbers set (load_two_stage_rocket).
+inline constexpr const char* kRocketScenarioBoundPropVars[] = {"stg1maxThrust", "stg2maxThrust", "stg1isp", "stg2isp"};
+
+// Loads the rocket (load_two_stage_rocket) and runs the scenario.
 RunResult simulate_rocket(const Scenario& scenario, const RunSettings& settings, const std::filesystem::path& data_dir,
                           const RocketOptions& options = {});
 

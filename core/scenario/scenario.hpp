@@ -9,17 +9,16 @@
 #include <utility>
 #include <vector>
 
+#include "core/atmosphere/us1976.hpp"
 #include "core/atmosphere/wind.hpp"
 #include "core/earth/ellipsoid.hpp"
 #include "core/eom/rigid_body.hpp"
 #include "core/gravitation/gravitation.hpp"
 #include "core/math/rotations.hpp"
+#include "core/scenario/flight_kind.hpp"
 #include "core/scenario/orbital_definition.hpp"
 
 namespace sixdof {
-
-struct AircraftDefinition;  // core/scenario/aircraft_definition.hpp (F-16 cases)
-struct RocketDefinition;    // core/scenario/rocket_definition.hpp (case 17)
 
 enum class BodyRateReference { Inertial, Earth };
 
@@ -46,12 +45,41 @@ struct GivenInitialState {
   std::optional<GivenTrim> trim;
 };
 
+// DAVE-ML constants replaced before a model is compiled, per role, by varID
+// and in the model's own units (daveml::LoadOptions::overrides): the case
+// file's own overrides and a Monte-Carlo sample's model constants.
+struct ModelOverrides {
+  std::vector<std::pair<std::string, double>> aero, inertia, propulsion, control;
+  std::vector<std::pair<std::string, double>>& of(ModelRole role);
+  const std::vector<std::pair<std::string, double>>& of(ModelRole role) const;
+};
+
+// One number of the scenario file, by the name a dispersion gives it: its
+// TOML path, with a vector's components by their axis names
+// ("initial.velocity_ned_ft_s.E", "initial.euler_deg.pitch",
+// "events[0].delta_ft"). The kind's reader lists every number it reads, and
+// says which of them its flight does not use (`refused`, with why): those
+// cannot be dispersed. A number the file may leave out has its default as
+// `nominal` and `present = false` (a dispersion inserts it).
+struct ScenarioParameter {
+  std::string name;            // the dispersion parameter name
+  std::string table;           // TOML path of the table holding it ("" = top level, "events[0]")
+  std::string key;             // its key in that table
+  int component = -1;          // -1: a scalar; 0..2: element of a 3-vector
+  double nominal = 0.0;        // file units
+  bool present = true;
+  std::string refused;         // non-empty: why a dispersion of it is refused
+  // Set with the number when it is inserted (e.g. environment.wind = "steady"
+  // for a wind added to a case without one).
+  std::string inserted_with_key, inserted_with_value;
+};
+
 struct Scenario {
   // Catalog entry
   std::string id;                       // e.g. "atmos-09"
   std::string title;
   std::string verifies;
-  std::string category;                 // "atmospheric" | "orbital"
+  std::string category;                 // "atmospheric" | "orbital" (the NESC set it belongs to)
   bool runnable = false;
   std::string not_runnable_reason;
   std::optional<std::string> nesc_folder;  // reference-data folder under <data>/atmospheric/
@@ -60,23 +88,25 @@ struct Scenario {
   double default_step_s = 0.005;        // the case's integration step, used when a run does not choose one
   std::filesystem::path file;           // the scenario file it came from
   std::string source_text;              // its full text (stored with every result)
+  std::vector<ScenarioParameter> parameters;  // every number of the file (the dispersible ones unless refused)
 
   // Definition (meaningful when runnable)
+  FlightKind kind;                      // which flight, with its kind-specific definition
   EarthModel earth = wgs84_rotating();
   GravitationModel gravitation = GravitationModel::J2;
   WindModel wind;
-  std::string aero_model;               // DAVE-ML path relative to <data>/models/
+  AtmospherePerturbation atmosphere_perturbation;  // [environment] density_factor, temperature_offset_K
+  std::string aero_model;               // DAVE-ML path relative to <data>/models/ (coefficient body, rocket)
   std::string inertia_model;
-  std::vector<std::pair<std::string, double>> aero_overrides;     // varID = value
-  std::vector<std::pair<std::string, double>> inertia_overrides;  // varID = value (e.g. dispersed XMASS)
+  ModelOverrides overrides;
   InitialConditions initial;
   std::optional<GivenInitialState> given_initial;  // when set, the run starts from it (see above)
-  // Set for the aircraft cases (a [trim] section): models, trim, control law, events.
-  std::shared_ptr<const AircraftDefinition> aircraft;
-  // Set for the orbital cases (category "orbital"): core/scenario/orbital_definition.hpp.
-  std::shared_ptr<const OrbitalDefinition> orbital;
-  // Set for the two-stage rocket (a [propulsion] section): propulsion model and staging.
-  std::shared_ptr<const RocketDefinition> rocket;
+
+  // The kind's definition; std::invalid_argument naming the case when the
+  // scenario is another kind (for code that has already visited the kind, and tests).
+  const AircraftDefinition& aircraft() const;
+  const RocketDefinition& rocket() const;
+  const OrbitalDefinition& orbital() const;
 };
 
 }  // namespace sixdof

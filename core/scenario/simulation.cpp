@@ -8,12 +8,14 @@ namespace sixdof {
 
 Vehicle load_vehicle(const Scenario& s, const std::filesystem::path& data_dir, bool stop_outside_tables) {
   const std::filesystem::path models = data_dir / "models";
-  return Vehicle{load_mass_properties(models / s.inertia_model, s.inertia_overrides),
-                 CoefficientAero::load(models / s.aero_model, s.aero_overrides, stop_outside_tables)};
+  return Vehicle{load_mass_properties(models / s.inertia_model, s.overrides.inertia),
+                 CoefficientAero::load(models / s.aero_model, s.overrides.aero, stop_outside_tables)};
 }
 
 AtmosphericFlight::AtmosphericFlight(const Scenario& scenario, const Vehicle& vehicle, const RunSettings& settings)
-    : scenario_(scenario), vehicle_(vehicle), atmosphere_(settings.atmosphere) {
+    : scenario_(scenario),
+      vehicle_(vehicle),
+      atmosphere_(settings.atmosphere.with_perturbation(scenario.atmosphere_perturbation)) {
   gravity_ = gravity_field(scenario, settings);
   inertia_inv_B_ = vehicle.mass.inertia_B_kg_m2.inverse();
   aero_ws_ = vehicle.aero.make_workspace();

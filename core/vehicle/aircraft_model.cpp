@@ -29,15 +29,20 @@ inline double get(std::span<const double> ws, const Port& p) { return p.read_si(
 
 AircraftModel AircraftModel::load(const AircraftModelFiles& f) {
   AircraftModel a;
-  daveml::LoadOptions tables;
-  tables.stop_outside_tables = f.stop_outside_tables;
-  a.aero_ = daveml::Model::load(f.aero, tables);
-  a.prop_ = daveml::Model::load(f.propulsion, tables);
+  daveml::LoadOptions aero_options;
+  aero_options.stop_outside_tables = f.stop_outside_tables;
+  aero_options.overrides = f.aero_overrides;
+  a.aero_ = daveml::Model::load(f.aero, aero_options);
+  daveml::LoadOptions prop_options = aero_options;
+  prop_options.overrides = f.propulsion_overrides;
+  a.prop_ = daveml::Model::load(f.propulsion, prop_options);
   daveml::LoadOptions control_options;
   control_options.overrides = f.control_law_overrides;
   a.control_ = daveml::Model::load(f.control_law, control_options);
   // The CG is the inertia model's input vrsPositionOfCM (% MAC): set as its value.
-  a.mass_ = load_mass_properties(f.inertia, {{"vrsPositionOfCM", f.cg_percent_mac}});
+  std::vector<std::pair<std::string, double>> inertia_inputs{{"vrsPositionOfCM", f.cg_percent_mac}};
+  inertia_inputs.insert(inertia_inputs.end(), f.inertia_overrides.begin(), f.inertia_overrides.end());
+  a.mass_ = load_mass_properties(f.inertia, inertia_inputs);
 
   const daveml::Model& m = a.aero_;
   a.vt_ = bind_input(m, "trueAirspeed", true);

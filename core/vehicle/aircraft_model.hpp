@@ -34,8 +34,9 @@ namespace sixdof {
 struct AircraftModelFiles {
   std::filesystem::path aero, propulsion, inertia, control_law;
   double cg_percent_mac = 25.0;
-  // Replaced initialValues of control-law variables, by varID or name (e.g.
-  // the design references designAngleOfAttack / designEulerAngle_Pitch).
+  // Replaced initialValues per model, by varID or name (daveml::LoadOptions::overrides),
+  // e.g. the control law's design references designAngleOfAttack / designEulerAngle_Pitch.
+  std::vector<std::pair<std::string, double>> aero_overrides, propulsion_overrides, inertia_overrides;
   std::vector<std::pair<std::string, double>> control_law_overrides;
   bool stop_outside_tables = false;  // aero and propulsion tables (daveml::LoadOptions)
 };

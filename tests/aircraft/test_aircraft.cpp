@@ -27,7 +27,7 @@ using sixdof::test::catalog;
 AircraftTrim trim_case(const std::string& id, TrimDefinition d,
                        GravityDirection g = GravityDirection::FullVector) {
   const Scenario& s = catalog().find(id);
-  const AircraftModel model = load_aircraft_model(*s.aircraft, SIXDOF_TEST_DATA_DIR);
+  const AircraftModel model = load_aircraft_model(s, SIXDOF_TEST_DATA_DIR);
   RunSettings st;
   st.trim_definition = d;
   st.gravity_direction = g;
@@ -179,7 +179,7 @@ TEST(LevelFlight, DefinitionNamesRoundTrip) {
 // The F-16 mass properties for the 25 % MAC input: DXCG = 0.01 cbar (35 - 25) = 1.132 ft.
 TEST(AircraftModel, CentreOfMassInputMovesTheCm) {
   const Scenario& s = catalog().find("atmos-11");
-  const AircraftModel m = load_aircraft_model(*s.aircraft, SIXDOF_TEST_DATA_DIR);
+  const AircraftModel m = load_aircraft_model(s, SIXDOF_TEST_DATA_DIR);
   EXPECT_NEAR(m.mass().r_MrcToCm_B_m.x(), 1.132 * kFtToM, 1e-12);
   EXPECT_NEAR(m.mass().mass_kg, 637.1595 * kSlugToKg, 1e-9);
 }

@@ -35,7 +35,7 @@ constexpr int kQdot = 11;
 // so a state with another pitch rate gets another elevator, unless it is held.
 TEST(ControlFrame, SampledAtTheFrameStartAndHeldUntilTheNextFrame) {
   const Scenario& sc = catalog().find("atmos-13p1");
-  const AircraftModel model = load_aircraft_model(*sc.aircraft, SIXDOF_TEST_DATA_DIR);
+  const AircraftModel model = load_aircraft_model(sc, SIXDOF_TEST_DATA_DIR);
   RunSettings sampled;  // default: the frame is the 5 ms step
   ASSERT_FALSE(sampled.control_law_continuous);
   AircraftFlight s(sc, model, sampled), c(sc, model, continuous());
@@ -79,7 +79,7 @@ TEST(ControlFrame, UnaugmentedFlightIsTheSameSampledOrContinuous) {
 
 TEST(ControlFrame, FrameMustBeAWholeNumberOfStepsOfASingleStepIntegrator) {
   const Scenario& sc = catalog().find("atmos-13p1");
-  const AircraftModel model = load_aircraft_model(*sc.aircraft, SIXDOF_TEST_DATA_DIR);
+  const AircraftModel model = load_aircraft_model(sc, SIXDOF_TEST_DATA_DIR);
   RunSettings st;
   st.control_frame_s = 0.0075;  // 1.5 steps of 5 ms
   EXPECT_THROW(AircraftFlight(sc, model, st), std::invalid_argument);

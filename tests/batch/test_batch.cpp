@@ -121,7 +121,7 @@ TEST(VariantSpec, BadSpecsAreOneClearError) {
   auto expect_error = [&](const std::string& text, const std::string& needle) {
     const fs::path f = write_file(d, "bad.toml", text);
     try {
-      sweeps::read_variant_spec(f, catalog());
+      sweeps::read_variant_spec(f, catalog(), SIXDOF_TEST_DATA_DIR);
       ADD_FAILURE() << "accepted: " << text;
     } catch (const sweeps::SpecError& e) {
       EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
@@ -143,7 +143,7 @@ TEST(VariantSpec, ExpansionOrderIsTheCartesianGrid) {
   const fs::path f = write_file(d, "s.toml",
                                 "cases = [\"atmos-01\", \"atmos-09\"]\n[grid]\nintegrator = [\"euler\", \"rk4\"]\n"
                                 "step_s = [0.1, 0.01]\n");
-  const auto v = sweeps::expand(sweeps::read_variant_spec(f, catalog()));
+  const auto v = sweeps::expand(sweeps::read_variant_spec(f, catalog(), SIXDOF_TEST_DATA_DIR));
   ASSERT_EQ(v.size(), 8u);
   EXPECT_EQ(v[0].case_id, "atmos-01");
   EXPECT_EQ(v[1].step_s, 0.01);
@@ -187,7 +187,7 @@ TEST(VariantSpec, InitialConditionDeltasAreConvertedFromTheNamedUnit) {
     d.parameter = n.parameter;
     d.sigma = 3.0;
     spec.dispersions = {d};
-    sweeps::validate(spec, catalog());
+    sweeps::validate(spec, catalog(), SIXDOF_TEST_DATA_DIR);
     const sweeps::Variant v = sweeps::expand(spec).at(0);
     ASSERT_NE(v.deltas.at(0), 0.0) << n.parameter;
     const Scenario s = sweeps::materialize(spec, v, nominal, SIXDOF_TEST_DATA_DIR).first;
@@ -212,7 +212,7 @@ TEST(ConstantsSet, SpreadsheetReproducesTheWorkbookEciState) {
 TEST(Batch, SameStoreForOneAndTwoThreadsAndAloneSample) {
   const fs::path d = temp_dir("threads");
   const fs::path spec_file = write_file(d, "mc.toml", mc_spec(12));
-  const sweeps::VariantSpec spec = sweeps::read_variant_spec(spec_file, catalog());
+  const sweeps::VariantSpec spec = sweeps::read_variant_spec(spec_file, catalog(), SIXDOF_TEST_DATA_DIR);
   batch::run_batch(spec, catalog(), SIXDOF_TEST_DATA_DIR, d / "one.h5", quiet(1));
   batch::run_batch(spec, catalog(), SIXDOF_TEST_DATA_DIR, d / "two.h5", quiet(2));
   std::string diff;
@@ -237,7 +237,7 @@ TEST(Batch, AFailingVariantIsStoredAndTheOthersGoOn) {
                                 "atmosphere = [\"equations\", \"table-1000m\"]\n[monte_carlo]\nsamples = 2\nseed = 1\n"
                                 "[[monte_carlo.dispersion]]\nparameter = \"initial.altitude_msl_ft\"\n"
                                 "distribution = \"uniform\"\nlow = -20.0\nhigh = -10.0\n");
-  const auto spec = sweeps::read_variant_spec(f, catalog());
+  const auto spec = sweeps::read_variant_spec(f, catalog(), SIXDOF_TEST_DATA_DIR);
   const batch::BatchReport r = batch::run_batch(spec, catalog(), SIXDOF_TEST_DATA_DIR, d / "s.h5", quiet(2));
   EXPECT_EQ(r.variants, 4u);
   EXPECT_EQ(r.failed, 2u);
@@ -314,7 +314,7 @@ TEST(Batch, KilledMidwayThenResumedEqualsUninterrupted) {
   EXPECT_GE(done, stored);
   ASSERT_LT(done, samples) << "the batch finished before it was killed; the test did not test";
   // Resume, and compare with an uninterrupted run.
-  const auto s = sweeps::read_variant_spec(spec, catalog());
+  const auto s = sweeps::read_variant_spec(spec, catalog(), SIXDOF_TEST_DATA_DIR);
   batch::BatchOptions resume = quiet(2);
   resume.resume = true;
   const batch::BatchReport r = batch::run_batch(s, catalog(), SIXDOF_TEST_DATA_DIR, d / "killed.h5", resume);

@@ -166,7 +166,7 @@ TEST(MpiBatch, RanksGiveTheSingleProcessStoreAndSummaries) {
   if (const std::string why = mpi_unavailable(); !why.empty()) GTEST_SKIP() << why;
   const fs::path d = temp_dir("equal");
   const fs::path spec = write_spec(d, 16, "0.005");  // 32 variants
-  batch::run_batch(sweeps::read_variant_spec(spec, catalog()), catalog(), SIXDOF_TEST_DATA_DIR, d / "one.h5",
+  batch::run_batch(sweeps::read_variant_spec(spec, catalog(), SIXDOF_TEST_DATA_DIR), catalog(), SIXDOF_TEST_DATA_DIR, d / "one.h5",
                    single_process());
   for (int ranks : {2}) {  // 3 ranks: the resume in KilledRankLeavesItsVariantsAndResumeCompletes
     const fs::path out = d / ("mpi" + std::to_string(ranks) + ".h5");
@@ -206,7 +206,7 @@ TEST(MpiBatch, KilledRankLeavesItsVariantsAndResumeCompletes) {
   if (const std::string why = mpi_unavailable(); !why.empty()) GTEST_SKIP() << why;
   const fs::path d = temp_dir("kill");
   const fs::path spec = write_spec(d, 12);  // 24 variants
-  const auto s = sweeps::read_variant_spec(spec, catalog());
+  const auto s = sweeps::read_variant_spec(spec, catalog(), SIXDOF_TEST_DATA_DIR);
   batch::run_batch(s, catalog(), SIXDOF_TEST_DATA_DIR, d / "clean.h5", single_process());
   // Two killed runs, one resumed under mpirun, one by a single process.
   for (const bool resume_under_mpi : {true, false}) {

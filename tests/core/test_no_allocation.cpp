@@ -74,7 +74,7 @@ TEST(NoAllocation, TheCounterCounts) {
 
 TEST(NoAllocation, F16StepLoop) {
   const Scenario& s = catalog().find("atmos-13p1");  // autopilot on: control law, aero, propulsion
-  const AircraftModel model = load_aircraft_model(*s.aircraft, SIXDOF_TEST_DATA_DIR);
+  const AircraftModel model = load_aircraft_model(s, SIXDOF_TEST_DATA_DIR);
   AircraftFlight flight(s, model, RunSettings{});
   EXPECT_EQ(allocations_in_steps(flight, flight.initial_state()), 0);
 }

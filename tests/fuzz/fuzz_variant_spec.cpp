@@ -12,7 +12,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   static const std::filesystem::path file = fuzz::scratch("spec.toml");
   fuzz::write_file(file, data, size);
   fuzz::expect_typed<sweeps::SpecError>([&] {
-    const sweeps::VariantSpec spec = sweeps::read_variant_spec(file, catalog);
+    const sweeps::VariantSpec spec = sweeps::read_variant_spec(file, catalog, SIXDOF_FUZZ_DATA_DIR);
     // A valid spec may be legitimately large; only small ones are expanded.
     const double grid = static_cast<double>(spec.cases.size() * spec.integrators.size() * spec.steps_s.size() *
                                             spec.atmospheres.size() * spec.gravity_directions.size() *

@@ -219,7 +219,7 @@ TEST_P(NescTimeZero, AgreesWithTheConsensusSimsToTheirPrintedPrecision) {
   }
   const InitialStateReport r = initial_state_report(s, RunSettings{}, SIXDOF_TEST_DATA_DIR);
   std::vector<RawSim> sims = raw_t0_rows(dir);
-  if (s.aircraft) {  // see above: SIM 5 shares sixdof's default trim definition
+  if (std::holds_alternative<Aircraft>(s.kind)) {  // see above: SIM 5 shares sixdof's default trim definition
     std::erase_if(sims, [](const RawSim& x) { return x.name.find("sim_05") == std::string::npos; });
     ASSERT_EQ(r.trim->definition, TrimDefinition::HoldLocalLevel);
   }
@@ -350,7 +350,7 @@ TEST_P(Workbook, InertialStateMatchesTheInitialConditionSheet) {
   }
   // The F-16 columns hold the pre-trim attitude (pitch 0); sixdof starts from
   // the trimmed one, so attitude and rates are compared for cases 1-10 only.
-  if (nominal.aircraft || nominal.rocket) return;
+  if (!std::holds_alternative<CoefficientAeroBody>(nominal.kind)) return;
   Matrix3 sheet_T_BI;
   for (int i = 0; i < 9; ++i) sheet_T_BI(i / 3, i % 3) = sheet().at(104 + i, col);
   const Matrix3 T_BI = r.R_IB.transpose();

@@ -170,7 +170,7 @@ Lanes dispersed(const std::string& id, const std::string& integrator, double ste
   add("aero.CD", brick ? 0.001 : 0.01);
   if (brick) add("aero.CMQ_DAMPING", 0.1);
   add("inertia.XMASS", 0.01);
-  sweeps::validate(spec, catalog());
+  sweeps::validate(spec, catalog(), SIXDOF_TEST_DATA_DIR);
   Lanes lanes;
   for (const sweeps::Variant& v : sweeps::expand(spec)) {
     auto [s, rs] = sweeps::materialize(spec, v, catalog().find(id), SIXDOF_TEST_DATA_DIR);
@@ -462,7 +462,7 @@ distribution = "normal"
 sigma = 0.001
 )";
   std::ofstream(d / "lanes.toml") << text;
-  const sweeps::VariantSpec spec = sweeps::read_variant_spec(d / "lanes.toml", catalog());
+  const sweeps::VariantSpec spec = sweeps::read_variant_spec(d / "lanes.toml", catalog(), SIXDOF_TEST_DATA_DIR);
   batch::BatchOptions with, without;
   with.quiet = without.quiet = true;
   with.threads = without.threads = 2;

@@ -22,9 +22,9 @@ using sixdof::test::catalog;
 template <class Edit>
 RunResult run_variant(const std::string& id, double step_s, Edit edit) {
   Scenario s = catalog().find(id);
-  auto def = std::make_shared<OrbitalDefinition>(*s.orbital);
+  auto def = std::make_shared<OrbitalDefinition>(s.orbital());
   edit(*def);
-  s.orbital = def;
+  s.kind = Orbital{def};
   RunSettings settings;
   settings.step_s = step_s;
   return simulate_orbital(s, settings, SIXDOF_TEST_DATA_DIR);
@@ -48,7 +48,7 @@ inline Vector3 column3(const TimeHistory& h, const std::string& base, std::size_
 // Inertial -> body DCM from the recorded J2000 Euler angles of row `row`.
 inline Matrix3 R_BI_at(const Scenario& s, const TimeHistory& h, std::size_t row) {
   const Vector3 e = column3(h, "eulerAngleWrtEi_rad_", row, "Roll", "Pitch", "Yaw");
-  return dcm_from_euler(s.orbital->output_euler_sequence, EulerAngles{e.x(), e.y(), e.z()});
+  return dcm_from_euler(s.orbital().output_euler_sequence, EulerAngles{e.x(), e.y(), e.z()});
 }
 
 // Composite Simpson integral of samples f[first..last] (equally spaced by dt,

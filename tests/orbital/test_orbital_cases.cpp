@@ -51,14 +51,14 @@ double angle_between(const Matrix3& A, const Matrix3& B) {
 // goes as h^4; at 0.25 s it is ~1/256 of the 1 s figure (reported below).
 TEST(OrbitalCase02, MatchesKeplerClosedForm) {
   const Scenario& s = catalog().find("orbit-02");
-  const double mu = s.orbital->gm_m3_s2;
+  const double mu = s.orbital().gm_m3_s2;
   for (double step : {1.0, 0.25}) {
     const RunResult run = run_case("orbit-02", step);
     ASSERT_TRUE(run.ok) << run.status;
     double max_err = 0.0;
     for (std::size_t i = 0; i < run.history.rows(); ++i) {
       Vector3 r, v;
-      kepler(s.orbital->r_EB_I_m, s.orbital->v_EB_I_m_s, mu, run.history.time_s[i], r, v);
+      kepler(s.orbital().r_EB_I_m, s.orbital().v_EB_I_m_s, mu, run.history.time_s[i], r, v);
       max_err = std::max(max_err, (column3(run.history, "eiPosition_m_", i) - r).norm());
     }
     std::cout << "orbit-02 RK4 " << step << " s: max |r - r_Kepler| over 8 h = " << max_err << " m\n";
@@ -72,9 +72,9 @@ TEST(OrbitalCase02, MatchesKeplerClosedForm) {
 TEST(OrbitalInvariants, EnergyAndAngularMomentum) {
   for (const char* id : {"orbit-02", "orbit-08B", "orbit-10A"}) {
     const Scenario& s = catalog().find(id);
-    const RunResult run = run_case(id, s.orbital->integration_step_s);
+    const RunResult run = run_case(id, s.orbital().integration_step_s);
     ASSERT_TRUE(run.ok) << run.status;
-    const double mu = s.orbital->gm_m3_s2;
+    const double mu = s.orbital().gm_m3_s2;
     auto energy = [&](std::size_t i) {
       const Vector3 r = column3(run.history, "eiPosition_m_", i), v = column3(run.history, "eiVelocity_m_s_", i);
       return v.squaredNorm() / 2.0 - mu / r.norm();
@@ -91,7 +91,7 @@ TEST(OrbitalInvariants, EnergyAndAngularMomentum) {
   const RunResult drag = run_case("orbit-06A", 1.0);
   ASSERT_TRUE(drag.ok);
   double prev = 0.0;
-  const double mu = catalog().find("orbit-06A").orbital->gm_m3_s2;
+  const double mu = catalog().find("orbit-06A").orbital().gm_m3_s2;
   for (std::size_t i = 0; i < drag.history.rows(); ++i) {
     const double e = column3(drag.history, "eiVelocity_m_s_", i).squaredNorm() / 2.0 -
                      mu / column3(drag.history, "eiPosition_m_", i).norm();
@@ -109,7 +109,7 @@ TEST(OrbitalCase08, TorqueFreeInvariants) {
     const Scenario& s = catalog().find(id);
     const RunResult run = run_case(id, 1.0);
     ASSERT_TRUE(run.ok) << run.status;
-    const Matrix3 J = load_orbital_models(*s.orbital, SIXDOF_TEST_DATA_DIR).mass.inertia_B_kg_m2;
+    const Matrix3 J = load_orbital_models(s, SIXDOF_TEST_DATA_DIR).mass.inertia_B_kg_m2;
     const std::size_t last = run.history.rows() - 1;
     auto w = [&](std::size_t i) { return column3(run.history, "bodyAngularRateWrtEi_rad_s_", i, "Roll", "Pitch", "Yaw"); };
     auto H_I = [&](std::size_t i) { return Vector3(R_BI_at(s, run.history, i).transpose() * (J * w(i))); };
@@ -138,8 +138,8 @@ TEST(OrbitalCase10, LibrationPeriodMatchesAnalytic) {
   settings.step_s = 1.0;
   const RunResult run = simulate_orbital(fine, settings, SIXDOF_TEST_DATA_DIR);
   ASSERT_TRUE(run.ok) << run.status;
-  const double mu = s.orbital->gm_m3_s2;
-  const double a = 1.0 / (2.0 / s.orbital->r_EB_I_m.norm() - s.orbital->v_EB_I_m_s.squaredNorm() / mu);
+  const double mu = s.orbital().gm_m3_s2;
+  const double a = 1.0 / (2.0 / s.orbital().r_EB_I_m.norm() - s.orbital().v_EB_I_m_s.squaredNorm() / mu);
   const double T_orb = 2.0 * M_PI * std::sqrt(a * a * a / mu);
   const double k = 1.0 - 500.0 / 12250.0;
   const double T_pitch = T_orb / std::sqrt(3.0 * k);
@@ -181,8 +181,8 @@ TEST(OrbitalCase06, BurnEndStates) {
   const double i1 =
       inclination(column3(c.history, "eiPosition_m_", last), column3(c.history, "eiVelocity_m_s_", last));
   Vector3 r_mid, v_mid;
-  kepler(s.orbital->r_EB_I_m, s.orbital->v_EB_I_m_s, s.orbital->gm_m3_s2, 1046.5, r_mid, v_mid);
-  const Vector3 h0 = s.orbital->r_EB_I_m.cross(s.orbital->v_EB_I_m_s).normalized();
+  kepler(s.orbital().r_EB_I_m, s.orbital().v_EB_I_m_s, s.orbital().gm_m3_s2, 1046.5, r_mid, v_mid);
+  const Vector3 h0 = s.orbital().r_EB_I_m.cross(s.orbital().v_EB_I_m_s).normalized();
   const double i_impulse = inclination(r_mid, v_mid + 29000.0 * 93.0 / 1000.0 * h0);
   std::cout << "orbit-06C inclination " << i0 << " -> " << i1 << " deg; impulsive estimate " << i_impulse
             << " deg (SIW ideal 31.4)\n";

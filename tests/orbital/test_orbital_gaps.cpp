@@ -28,9 +28,9 @@ constexpr double kArcsec = kDeg / 3600.0;
 template <class Edit>
 RunResult run_span(const std::string& id, double step_s, double duration_s, double record_s, Edit edit) {
   Scenario s = catalog().find(id);
-  auto def = std::make_shared<OrbitalDefinition>(*s.orbital);
+  auto def = std::make_shared<OrbitalDefinition>(s.orbital());
   edit(*def);
-  s.orbital = def;
+  s.kind = Orbital{def};
   s.duration_s = duration_s;
   s.record_interval_s = record_s;
   RunSettings settings;
@@ -182,11 +182,11 @@ TEST(OrbitalCase01, LoggedConstantsMatchTheDefinition) {
 // 1e-6) or held inertially (~10 J/kg over 8 h) fails by far.
 TEST(OrbitalCase03A, JacobiIntegralInTheRotatingEarthFrame) {
   const Scenario& s = catalog().find("orbit-03A");
-  const OrbitalDefinition& d = *s.orbital;
+  const OrbitalDefinition& d = s.orbital();
   const RunResult run = run_span("orbit-03A", 1.0, 28800.0, 60.0);
   ASSERT_TRUE(run.ok) << run.status;
   const TimeHistory& h = run.history;
-  const OrbitalModels models = load_orbital_models(d, SIXDOF_TEST_DATA_DIR);
+  const OrbitalModels models = load_orbital_models(s, SIXDOF_TEST_DATA_DIR);
   const OrbitalFlight flight(d, models);
   const EarthOrientation& eo = flight.earth_orientation();
   const Vector3 w0 = earth_rate_I(eo, 0.0);
@@ -225,8 +225,8 @@ TEST(OrbitalCase03A, JacobiIntegralInTheRotatingEarthFrame) {
 // and 500 km. A wrong time scale (a day off moves the Moon 13 deg), unit (au),
 // frame (ecliptic vs equatorial: 23 deg) or sign fails by far.
 TEST(OrbitalThirdBody, ErfaSunMoonMatchAlmanac) {
-  const OrbitalDefinition& d = *catalog().find("orbit-04").orbital;
-  const OrbitalModels models = load_orbital_models(d, SIXDOF_TEST_DATA_DIR);
+  const OrbitalDefinition& d = catalog().find("orbit-04").orbital();
+  const OrbitalModels models = load_orbital_models(catalog().find("orbit-04"), SIXDOF_TEST_DATA_DIR);
   ASSERT_TRUE(models.ephemeris);
   const OrbitalFlight flight(d, models);
   for (double t : {0.0, 28800.0}) {
@@ -261,14 +261,14 @@ TEST(OrbitalThirdBody, ErfaSunMoonMatchAlmanac) {
 TEST(OrbitalThirdBody, EnergyBudgetMatchesIntegratedThirdBodyPower) {
   for (const char* id : {"orbit-04", "orbit-07B"}) {
     const Scenario& s = catalog().find(id);
-    const OrbitalDefinition& d = *s.orbital;
+    const OrbitalDefinition& d = s.orbital();
     ASSERT_TRUE(d.sun_gravity && d.moon_gravity) << id;
     // 2 h (1.3 orbits) instead of 8: the budget holds over any span, and the
     // two ERFA series at every derivative call dominate the test time.
     const RunResult run = run_span(id, 1.0, 7200.0, 20.0);
     ASSERT_TRUE(run.ok) << run.status;
     const TimeHistory& h = run.history;
-    const OrbitalModels models = load_orbital_models(d, SIXDOF_TEST_DATA_DIR);
+    const OrbitalModels models = load_orbital_models(s, SIXDOF_TEST_DATA_DIR);
     const OrbitalFlight flight(d, models);
     const EarthOrientation& eo = flight.earth_orientation();
     const Vector3 w0 = models.harmonics ? earth_rate_I(eo, 0.0) : Vector3::Zero();
@@ -319,7 +319,7 @@ TEST(OrbitalThirdBody, EnergyBudgetMatchesIntegratedThirdBodyPower) {
 // 1e-10 |E| as OrbitalInvariants).
 TEST(OrbitalCase09D, PulseImpulseAndWorkBalance) {
   const Scenario& s = catalog().find("orbit-09D");
-  const OrbitalDefinition& d = *s.orbital;
+  const OrbitalDefinition& d = s.orbital();
   const RunResult run = run_span("orbit-09D", 1.0, 28800.0, 20.0);
   ASSERT_TRUE(run.ok) << run.status;
   const RunResult b = run_span("orbit-09B", 1.0, 28800.0, 20.0);
@@ -333,7 +333,7 @@ TEST(OrbitalCase09D, PulseImpulseAndWorkBalance) {
   EXPECT_EQ(max_dw, 0.0);
   EXPECT_EQ(max_dR, 0.0);
 
-  const MassProperties mass = load_orbital_models(d, SIXDOF_TEST_DATA_DIR).mass;
+  const MassProperties mass = load_orbital_models(s, SIXDOF_TEST_DATA_DIR).mass;
   const Matrix3 J = mass.inertia_B_kg_m2;
   const double m = mass.mass_kg;
   Vector3 tau_B = Vector3::Zero(), F_B = Vector3::Zero();
@@ -391,11 +391,11 @@ TEST(OrbitalCase09D, PulseImpulseAndWorkBalance) {
 TEST(OrbitalCase10, GravityGradientTorqueAndRotationalEnergyBudget) {
   for (const char* id : {"orbit-10B", "orbit-10D"}) {
     const Scenario& s = catalog().find(id);
-    const OrbitalDefinition& d = *s.orbital;
+    const OrbitalDefinition& d = s.orbital();
     const RunResult run = run_span(id, 1.0, 28800.0, 20.0);
     ASSERT_TRUE(run.ok) << run.status;
     const TimeHistory& h = run.history;
-    const OrbitalModels models = load_orbital_models(d, SIXDOF_TEST_DATA_DIR);
+    const OrbitalModels models = load_orbital_models(s, SIXDOF_TEST_DATA_DIR);
     const OrbitalFlight flight(d, models);
     const Matrix3 J = models.mass.inertia_B_kg_m2;
     const double mu = d.gm_m3_s2;

@@ -93,7 +93,7 @@ TEST(OrbitalMet, EpochDensityMatchesDirectMet2AndMetMd) {
     ASSERT_TRUE(run.ok) << run.status;
     const TimeHistory& h = run.history;
     const double rho = column(h, "airDensity_kg_m3", 0), T = column(h, "ambientTemperature_dgK", 0);
-    const MetState direct = met2(nesc_met_inputs(*s.orbital, column3(h, "gePosition_m_", 0), 0.0));
+    const MetState direct = met2(nesc_met_inputs(s.orbital(), column3(h, "gePosition_m_", 0), 0.0));
     std::cout << e.id << " t=0: rho " << rho << " kg/m3 (direct met2 " << direct.density_kg_m3 << ", MET.md "
               << e.rho << "), T " << T << " K (MET.md " << e.T << ")\n";
     EXPECT_NEAR(rho / direct.density_kg_m3, 1.0, 1e-12) << e.id;
@@ -118,7 +118,7 @@ TEST(OrbitalMet, EpochDensityMatchesDirectMet2AndMetMd) {
 TEST(OrbitalMet, DragDecayMatchesIntegratedDragPower) {
   const Scenario& s = catalog().find("orbit-06B");
   ASSERT_TRUE(s.runnable);
-  const OrbitalDefinition& d = *s.orbital;
+  const OrbitalDefinition& d = s.orbital();
   const double mu = d.gm_m3_s2;
   const RunResult on = run_case("orbit-06B", 1.0);
   ASSERT_TRUE(on.ok) << on.status;
@@ -128,7 +128,7 @@ TEST(OrbitalMet, DragDecayMatchesIntegratedDragPower) {
   auto energy = [&](const TimeHistory& hh, std::size_t i) {
     return column3(hh, "eiVelocity_m_s_", i).squaredNorm() / 2.0 - mu / column3(hh, "eiPosition_m_", i).norm();
   };
-  const OrbitalModels models = load_orbital_models(d, SIXDOF_TEST_DATA_DIR);
+  const OrbitalModels models = load_orbital_models(s, SIXDOF_TEST_DATA_DIR);
   const OrbitalFlight flight(d, models);
   const double k = 0.5 * d.drag_cd * d.drag_area_m2 / models.mass.mass_kg;
   std::vector<double> P(h.rows());
@@ -177,9 +177,9 @@ TEST(OrbitalMet, DragCasesRunAndDecay) {
     settings.step_s = 1.0;
     const RunResult on = simulate_orbital(s, settings, SIXDOF_TEST_DATA_DIR);
     ASSERT_TRUE(on.ok) << on.status;
-    auto def_off = std::make_shared<OrbitalDefinition>(*s.orbital);
+    auto def_off = std::make_shared<OrbitalDefinition>(s.orbital());
     def_off->drag = false;
-    s.orbital = def_off;
+    s.kind = Orbital{def_off};
     const RunResult off = simulate_orbital(s, settings, SIXDOF_TEST_DATA_DIR);
     ASSERT_TRUE(off.ok) << off.status;
     const std::size_t last = on.history.rows() - 1;
@@ -236,9 +236,9 @@ TEST(OrbitalMet, OutsideMetRangePolicy) {
   // 6B pushed to 10.8 km/s: drag cannot be evaluated above 2500 km.
   Scenario s = catalog().find("orbit-06B");
   s.duration_s = 3600.0;
-  auto d = std::make_shared<OrbitalDefinition>(*s.orbital);
+  auto d = std::make_shared<OrbitalDefinition>(s.orbital());
   d->v_EB_I_m_s *= 10800.0 / d->v_EB_I_m_s.norm();
-  s.orbital = d;
+  s.kind = Orbital{d};
   RunSettings settings;
   settings.step_s = 1.0;
   const RunResult r = simulate_orbital(s, settings, SIXDOF_TEST_DATA_DIR);
@@ -255,8 +255,8 @@ namespace {
 RunResult run_with_field(const std::string& id, double step_s, std::filesystem::path file, double gm, double r_ref,
                          bool jeod_c21) {
   const Scenario& s = catalog().find(id);
-  const OrbitalDefinition& d = *s.orbital;
-  OrbitalModels models = load_orbital_models(d, SIXDOF_TEST_DATA_DIR);
+  const OrbitalDefinition& d = s.orbital();
+  OrbitalModels models = load_orbital_models(s, SIXDOF_TEST_DATA_DIR);
   if (file.empty()) file = std::filesystem::path(SIXDOF_TEST_DATA_DIR) / "models" / d.gravity_field_file;
   GravityCoefficients g = read_gravity_coefficients(file, d.gravity_degree, gm, r_ref);
   if (jeod_c21) g.set(2, 1, -1.70e-10, 1.19e-9);
@@ -282,7 +282,7 @@ EndDiff end_diff(const Scenario& s, const TimeHistory& h, const JeodRow& j) {
   const std::size_t last = h.rows() - 1;
   EXPECT_EQ(h.time_s[last], 28800.0);
   const Vector3 e = column3(h, "eulerAngleWrtEi_rad_", last, "Roll", "Pitch", "Yaw");
-  const Matrix3 R = dcm_from_euler(s.orbital->output_euler_sequence, EulerAngles{e.x(), e.y(), e.z()});
+  const Matrix3 R = dcm_from_euler(s.orbital().output_euler_sequence, EulerAngles{e.x(), e.y(), e.z()});
   // Rotation angle between the two attitudes from |R - T|_F = 2 sqrt(2) sin(theta/2)
   // (acos of the trace loses everything below ~1e-8 rad).
   const double theta = 2.0 * std::asin(std::min(1.0, (R - j.T_BI).norm() / (2.0 * std::sqrt(2.0))));
@@ -344,7 +344,7 @@ TEST(OrbitalJeod, MetAndTorqueCaseEndStates) {
     const RunResult nesc = run_case(case_id, 1.0);
     ASSERT_TRUE(nesc.ok) << nesc.status;
     const EndDiff n = end_diff(s, nesc.history, jeod.at(f.id));
-    const RunResult c21 = run_with_field(case_id, 1.0, {}, s.orbital->gm_m3_s2, s.orbital->equatorial_radius_m, true);
+    const RunResult c21 = run_with_field(case_id, 1.0, {}, s.orbital().gm_m3_s2, s.orbital().equatorial_radius_m, true);
     ASSERT_TRUE(c21.ok) << c21.status;
     const EndDiff e = end_diff(s, c21.history, jeod.at(f.id));
     std::cout << case_id << " (GEM-T1, NESC C21=S21=0) vs JEOD at 28800 s: |dr| " << n.dr << " m, |dv| " << n.dv

@@ -132,7 +132,7 @@ TEST(ReaderRegressions, SpecValuesThatDoNotConvertAreRefused) {
     SCOPED_TRACE(text);
     write_text(d / "s.toml", text);
     try {
-      sweeps::read_variant_spec(d / "s.toml", catalog());
+      sweeps::read_variant_spec(d / "s.toml", catalog(), SIXDOF_TEST_DATA_DIR);
       ADD_FAILURE() << "accepted";
     } catch (const sweeps::SpecError& e) {
       EXPECT_NE(std::string(e.what()).find((d / "s.toml").string()), std::string::npos) << e.what();

@@ -28,7 +28,7 @@ Scenario case17(double duration_s = 0.0) {
 
 TwoStageRocket load_rocket(const Scenario& s) {
   const std::filesystem::path m = std::filesystem::path(SIXDOF_TEST_DATA_DIR) / "models";
-  return TwoStageRocket::load(m / s.aero_model, m / s.inertia_model, m / s.rocket->propulsion_model);
+  return TwoStageRocket::load(m / s.aero_model, m / s.inertia_model, m / s.rocket().propulsion_model);
 }
 
 double last(const TimeHistory& h, const char* name) { return h.columns[static_cast<std::size_t>(h.find(name))].back(); }
@@ -37,7 +37,7 @@ double last(const TimeHistory& h, const char* name) { return h.columns[static_ca
 
 TEST(Rocket, ReaderAndEventTimesInClosedForm) {
   const Scenario s = case17();
-  ASSERT_TRUE(s.rocket);
+  ASSERT_TRUE(std::holds_alternative<Rocket>(s.kind));
   const TwoStageRocket rocket = load_rocket(s);
   RocketFlight f(s, rocket, RunSettings{});
   // t_bo = propellant / (T / (Isp g0)), g0 = 9.8066 as in twostage_prop.dml.

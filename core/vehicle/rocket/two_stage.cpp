@@ -10,13 +10,18 @@ double si_scale(const daveml::Model& m, int slot) { return daveml::variable_unit
 }  // namespace
 
 TwoStageRocket TwoStageRocket::load(const std::filesystem::path& aero_dml, const std::filesystem::path& inertia_dml,
-                                    const std::filesystem::path& prop_dml, bool stop_outside_tables) {
+                                    const std::filesystem::path& prop_dml, bool stop_outside_tables,
+                                    const Overrides& aero_overrides, const Overrides& inertia_overrides,
+                                    const Overrides& prop_overrides) {
   TwoStageRocket r;
-  daveml::LoadOptions tables;
-  tables.stop_outside_tables = stop_outside_tables;
-  r.aero_ = daveml::Model::load(aero_dml, tables);
-  r.inertia_ = daveml::Model::load(inertia_dml, tables);
-  r.prop_ = daveml::Model::load(prop_dml, tables);
+  daveml::LoadOptions options;
+  options.stop_outside_tables = stop_outside_tables;
+  options.overrides = aero_overrides;
+  r.aero_ = daveml::Model::load(aero_dml, options);
+  options.overrides = inertia_overrides;
+  r.inertia_ = daveml::Model::load(inertia_dml, options);
+  options.overrides = prop_overrides;
+  r.prop_ = daveml::Model::load(prop_dml, options);
   const daveml::Model& a = r.aero_;
   r.a_alpha_ = a.require("alpha");
   r.a_beta_ = a.require("beta");

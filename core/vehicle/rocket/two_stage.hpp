@@ -29,8 +29,11 @@ struct TwoStageWorkspace {
 
 class TwoStageRocket {
  public:
+  using Overrides = std::vector<std::pair<std::string, double>>;  // daveml::LoadOptions::overrides
   static TwoStageRocket load(const std::filesystem::path& aero_dml, const std::filesystem::path& inertia_dml,
-                             const std::filesystem::path& prop_dml, bool stop_outside_tables = false);
+                             const std::filesystem::path& prop_dml, bool stop_outside_tables = false,
+                             const Overrides& aero_overrides = {}, const Overrides& inertia_overrides = {},
+                             const Overrides& prop_overrides = {});
   TwoStageWorkspace make_workspace() const;
 
   MassProperties mass_properties(bool staged, double used1_kg, double used2_kg, TwoStageWorkspace& ws) const;

@@ -1,6 +1,7 @@
 // Reader of the orbital case files (reference/cases/orbit-*.toml; format in
 // docs/scenario-format.md, definitions in ORBITAL_CASES.md). English units
 // never appear here: the orbital files are SI (degrees only in *_deg keys).
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 
@@ -233,6 +234,18 @@ void read_orbital_case(const ScenarioReader& r, const toml::table& root, Scenari
       d->log_constants.push_back(name);
     }
   }
+  // Constants the case reads but whose model it does not fly (unless it records them).
+  const auto logged = [&](const char* name) {
+    return std::find(d->log_constants.begin(), d->log_constants.end(), name) != d->log_constants.end();
+  };
+  if (!(d->drag && d->atmosphere_corotates) && !logged("earth_rotation_rate_rad_s"))
+    r.not_used("orbit.earth_rotation_rate_rad_s",
+               "the Earth turns by IAU-76/80 GAST; the rate enters only the drag of a co-rotating atmosphere, "
+               "which this case does not have");
+  if (!d->sun_gravity && !logged("sun_gm_m3_s2"))
+    r.not_used("orbit.sun_gm_m3_s2", "this case has no Sun gravitation (environment.sun_gravity = false)");
+  if (!d->moon_gravity && !logged("moon_gm_m3_s2"))
+    r.not_used("orbit.moon_gm_m3_s2", "this case has no Moon gravitation (environment.moon_gravity = false)");
   s.kind = Orbital{std::move(d)};
 }
 

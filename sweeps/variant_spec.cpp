@@ -66,21 +66,25 @@ std::optional<ModelConstant> model_constant_of(const std::string& p) {
   return std::nullopt;
 }
 
-// Nominal values of DAVE-ML constants, read once per (file, varID). The
-// variable must be one a load can override (a constant or an input default):
-// a second load with the override checks that, and names the file if not.
-double model_constant(const std::filesystem::path& file, const std::string& var_id) {
+// Nominal values of DAVE-ML constants, read once per (file, varID), the model
+// loaded with the case's own overrides of it (some models compile only with
+// them: the orbital sphere's inertia). The variable must be one a load can
+// override (a constant or an input default): a second load with the override
+// checks that, and names the file if not.
+double model_constant(const std::filesystem::path& file, const std::string& var_id,
+                      const std::vector<std::pair<std::string, double>>& case_overrides) {
   static std::mutex mutex;
   static std::map<std::pair<std::string, std::string>, double> cache;
   std::lock_guard<std::mutex> lock(mutex);
   const auto key = std::make_pair(file.string(), var_id);
   if (auto it = cache.find(key); it != cache.end()) return it->second;
-  const daveml::Model m = daveml::Model::load(file);
+  daveml::LoadOptions options;
+  options.overrides = case_overrides;
+  const daveml::Model m = daveml::Model::load(file, options);
   const std::vector<double> ws = m.make_workspace();
   const double v = ws[static_cast<std::size_t>(m.require(var_id))];
-  daveml::LoadOptions overridden;
-  overridden.overrides = {{var_id, v}};
-  daveml::Model::load(file, overridden);
+  options.overrides.emplace_back(var_id, v);
+  daveml::Model::load(file, options);
   cache.emplace(key, v);
   return v;
 }
@@ -179,7 +183,7 @@ void validate(const VariantSpec& spec, const reference::Catalog& catalog, const 
         std::string why = model_constant_refusal(s, *c);
         if (why.empty()) {
           try {
-            model_constant(data_dir / "models" / model_file(s, c->role), c->var_id);
+            model_constant(data_dir / "models" / model_file(s, c->role), c->var_id, s.overrides.of(c->role));
           } catch (const std::exception& e) {
             why = e.what();
           }
@@ -392,7 +396,8 @@ std::pair<Scenario, RunSettings> materialize(const VariantSpec& spec, const Vari
     if (it != overrides.end())
       it->second += delta;
     else
-      overrides.emplace_back(c->var_id, model_constant(data_dir / "models" / model_file(s, c->role), c->var_id) + delta);
+      overrides.emplace_back(c->var_id,
+                             model_constant(data_dir / "models" / model_file(s, c->role), c->var_id, overrides) + delta);
   }
   return {std::move(s), rs};
 }

@@ -20,10 +20,12 @@ const char* inertia_rate_term_name(InertiaRateTerm k) {
 }
 namespace {
 
-// The rocket as loaded must fly the scenario's [propulsion] numbers: thrust
-// and Isp are set from the scenario (load_two_stage_rocket), the propellant
-// masses and the mass-flow g0 are the models' own, copied into the scenario
-// for its reader. 1e-12 relative allows only rounding.
+// The rocket as loaded must fly the scenario's thrust and mass flow: thrust
+// and Isp are set from the scenario (load_two_stage_rocket), the mass-flow g0
+// is the propulsion model's own, copied into the scenario for its reader.
+// (The propellant masses are the inertia model's, dispersible there; the
+// case file's copy of them is checked against the model by the tests.)
+// 1e-12 relative allows only rounding.
 void check_same(const char* what, double scenario_value, double model_value, const std::string& file) {
   if (!(std::abs(scenario_value - model_value) <= 1e-12 * std::abs(model_value))) {
     std::ostringstream m;
@@ -52,8 +54,6 @@ RocketFlight::RocketFlight(const Scenario& scenario, const TwoStageRocket& rocke
              p1.mass_flow_kg_s, prop_file);
   check_same("stage-2 mass flow [kg/s]", def_.stage2.thrust_N / (def_.stage2.isp_s * def_.g0_for_mass_flow_m_s2),
              p2.mass_flow_kg_s, prop_file);
-  check_same("stage-1 propellant [kg]", def_.stage1.propellant_kg, rocket_.capacity_kg(1), scenario.inertia_model);
-  check_same("stage-2 propellant [kg]", def_.stage2.propellant_kg, rocket_.capacity_kg(2), scenario.inertia_model);
   const double c1 = rocket_.capacity_kg(1), c2 = rocket_.capacity_kg(2);
   const double shift = options_.event_shift_s;
   events_[0] = def_.stage1_ignition_time_s + shift;

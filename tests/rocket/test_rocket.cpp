@@ -50,6 +50,24 @@ TEST(Rocket, ReaderAndEventTimesInClosedForm) {
   EXPECT_NEAR(f.next_event_after(1.0), t_bo1, 1e-12 * t_bo1);
 }
 
+TEST(Rocket, CaseFileCopiesTheModelsPropulsionNumbers) {
+  // The case file's [propulsion] numbers are the models' (thrust and Isp are
+  // set into the propulsion model from them, the propellant masses are the
+  // inertia model's): the nominal file must agree with the unmodified DMLs,
+  // to rounding (1e-12 relative).
+  const Scenario s = case17();
+  const RocketDefinition& d = s.rocket();
+  const TwoStageRocket rocket = load_rocket(s);  // the DMLs as published, no overrides
+  TwoStageWorkspace ws = rocket.make_workspace();
+  const PropulsionOutput p1 = rocket.propulsion(true, false, ws), p2 = rocket.propulsion(false, true, ws);
+  EXPECT_NEAR(p1.thrust_N, d.stage1.thrust_N, 1e-12 * d.stage1.thrust_N);
+  EXPECT_NEAR(p2.thrust_N, d.stage2.thrust_N, 1e-12 * d.stage2.thrust_N);
+  EXPECT_NEAR(p1.mass_flow_kg_s, d.stage1.thrust_N / (d.stage1.isp_s * d.g0_for_mass_flow_m_s2), 1e-12 * p1.mass_flow_kg_s);
+  EXPECT_NEAR(p2.mass_flow_kg_s, d.stage2.thrust_N / (d.stage2.isp_s * d.g0_for_mass_flow_m_s2), 1e-12 * p2.mass_flow_kg_s);
+  EXPECT_NEAR(rocket.capacity_kg(1), d.stage1.propellant_kg, 1e-12 * d.stage1.propellant_kg);
+  EXPECT_NEAR(rocket.capacity_kg(2), d.stage2.propellant_kg, 1e-12 * d.stage2.propellant_kg);
+}
+
 TEST(Rocket, MovingAnEventByAFractionOfAStepChangesTheResultContinuously) {
   // Run past stage-1 burnout (37.38 s) with the events shifted by 0, 0.2 h and
   // 0.4 h. A loop that only noticed the cut-off at the next step boundary would

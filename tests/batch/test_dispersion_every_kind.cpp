@@ -1,0 +1,404 @@
+// Dispersions and grid axes for every kind of flight: each number a case's
+// reader lists as dispersible really changes that case's run, by the amount
+// the same value written directly into the case file gives; what a kind does
+// not read is refused before anything runs. (A setting that silently does
+// nothing is the worst wrong result a batch tool can give: this is the test
+// that would have caught the F-16 ignoring its dispersed initial conditions.)
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
+
+#include <unistd.h>
+
+#include "core/scenario/run.hpp"
+#include "core/vehicle/daveml/model.hpp"
+#include "reference/catalog.hpp"
+#include "sweeps/variant_spec.hpp"
+#include "tests/support/catalog.hpp"
+
+namespace sixdof {
+namespace {
+
+using test::catalog;
+namespace fs = std::filesystem;
+
+// One representative case per kind (and the orbital cases with pulses and
+// with drag through the MET thermosphere), with the span they are run over:
+// the whole case, or a shorter one that still holds every event.
+// The test runs RK4 at a coarse step (a fifth or a sixth of the record
+// interval): the dispersions' effects are compared between runs of one
+// setting, not against the reference data.
+struct KindCase {
+  const char* id;
+  double span_s;
+  double step_s;
+};
+constexpr KindCase kKindCases[] = {
+    {"atmos-07", 0.0, 0.02},      // coefficient body, steady wind
+    {"atmos-08", 0.0, 0.02},      // coefficient body, linear-shear wind
+    {"atmos-13p1", 0.0, 0.02},    // aircraft, autopilot, an altitude command at 5 s
+    {"atmos-15", 0.0, 0.02},      // aircraft, gnc circumnavigation
+    {"atmos-17", 0.0, 0.02},      // rocket: staging, burnout, > 86 km
+    {"orbit-07C", 1800.0, 10.0},  // orbital: 4x4 harmonics, MET drag
+    {"orbit-09C", 2400.0, 10.0},  // orbital: force and torque pulses over 1000..2000 s
+    {"orbit-04", 1800.0, 10.0},   // orbital: Sun and Moon
+};
+
+// Numbers a case reads and its flight uses that, by the physics of that
+// case, cannot change its run (or only below 1e-10 over the test's span).
+struct NoEffect {
+  const char* id;
+  const char* name;
+  const char* why;
+};
+constexpr NoEffect kNoEffect[] = {
+    {"orbit-07C", "vehicle.inertia_overrides.XIXX", "torque-free rotation about a principal axis (LVLH-held)"},
+    {"orbit-07C", "vehicle.inertia_overrides.XIYY", "torque-free rotation about a principal axis (LVLH-held)"},
+    {"orbit-07C", "vehicle.inertia_overrides.XIZZ", "torque-free rotation about a principal axis (LVLH-held)"},
+    // TT - UTC shifts precession-nutation and the Sun's place for MET by a
+    // fraction of a second: below 1e-10 of any signal over these spans.
+    {"orbit-07C", "orbit.tai_minus_utc_s", "moves the run below 1e-10 over 30 min"},
+    {"orbit-09C", "orbit.tai_minus_utc_s", "moves the run below 1e-10 over 40 min"},
+    {"orbit-04", "orbit.tai_minus_utc_s", "moves the run below 1e-10 over 30 min"},
+};
+
+// A one-variant spec whose only dispersion is `parameter`, sampled with `delta` (uniform [delta, delta]).
+sweeps::VariantSpec one_dispersion(const std::string& id, const std::string& parameter) {
+  sweeps::VariantSpec spec;
+  spec.cases = {id};
+  spec.samples = 1;
+  sweeps::Dispersion d;
+  d.parameter = parameter;
+  d.kind = sweeps::Dispersion::Kind::Uniform;
+  d.low = -1.0;
+  d.high = 1.0;
+  spec.dispersions = {d};
+  return spec;
+}
+
+RunResult run_with(const Scenario& nominal, const sweeps::VariantSpec& spec, double delta, const KindCase& kc) {
+  sweeps::Variant v;
+  v.case_id = nominal.id;
+  v.integrator = "rk4";
+  v.step_s = kc.step_s;
+  v.atmosphere = "equations";
+  v.gravity_direction = "full";
+  v.constants = "si";
+  v.sample = 0;
+  v.deltas = {delta};
+  auto [s, rs] = sweeps::materialize(spec, v, nominal, SIXDOF_TEST_DATA_DIR);
+  if (kc.span_s > 0.0) s.duration_s = kc.span_s;
+  return run_scenario(s, rs, SIXDOF_TEST_DATA_DIR);
+}
+
+// The name of a vector signal without its component ("eiPosition_ft_X" -> "eiPosition_ft").
+std::string vector_of(const std::string& name) {
+  static const std::regex component("_(X|Y|Z|Roll|Pitch|Yaw|L|M|N|E|D|1|2|3|4)$");
+  return std::regex_replace(name, component, "");
+}
+
+// max over time of |a - b| per signal, relative to the largest size over the
+// run of the vector it is a component of (a component near zero, such as the
+// ECI Z of an equatorial flight, is not its own scale).
+std::vector<double> relative_response(const TimeHistory& a, const TimeHistory& b) {
+  std::map<std::string, double> size2;
+  for (std::size_t i = 0; i < b.rows(); ++i) {
+    std::map<std::string, double> norm2;
+    for (std::size_t k = 0; k < b.columns.size(); ++k)
+      if (std::isfinite(b.columns[k][i])) norm2[vector_of(b.names[k])] += b.columns[k][i] * b.columns[k][i];
+    for (const auto& [v, n2] : norm2) size2[v] = std::max(size2[v], n2);
+  }
+  // A quantity that stays near zero (the latitude of an equatorial flight) is
+  // measured against its unit's scale: 1e-3 of the largest vector in that unit.
+  std::map<std::string, double> unit_size;
+  for (std::size_t k = 0; k < b.columns.size(); ++k)
+    unit_size[b.units[k]] = std::max(unit_size[b.units[k]], std::sqrt(size2[vector_of(b.names[k])]));
+  std::vector<double> out(b.columns.size(), 0.0);
+  for (std::size_t k = 0; k < b.columns.size(); ++k) {
+    double diff = 0.0;
+    for (std::size_t i = 0; i < b.rows() && i < a.rows(); ++i) {
+      const double d = a.columns[k][i] - b.columns[k][i];
+      if (std::isfinite(d)) diff = std::max(diff, std::abs(d));
+    }
+    out[k] = diff / std::max({std::sqrt(size2[vector_of(b.names[k])]), 1e-3 * unit_size[b.units[k]], 1e-300});
+  }
+  return out;
+}
+
+// A small delta in the number's own unit: 1e-5 of its value; for a zero, 1e-5
+// of the largest component of its vector, or 1e-3 units.
+double small_delta(const Scenario& s, const ScenarioParameter& p) {
+  if (p.nominal != 0.0) return 1e-5 * std::abs(p.nominal);
+  double sibling = 0.0;
+  for (const ScenarioParameter& q : s.parameters)
+    if (q.component >= 0 && q.table == p.table && q.key == p.key) sibling = std::max(sibling, std::abs(q.nominal));
+  return sibling > 0.0 ? 1e-5 * sibling : 1e-3;
+}
+
+class EveryKind : public ::testing::TestWithParam<KindCase> {};
+
+TEST_P(EveryKind, EveryListedNumberMovesTheRunLinearly) {
+  const KindCase& kc = GetParam();
+  {
+    const Scenario& nominal = catalog().find(kc.id);
+    SCOPED_TRACE(std::string(kc.id) + " (" + std::string(kind_name(nominal.kind)) + ")");
+    RunSettings rs;
+    rs.step_s = kc.step_s;
+    rs.step_from_scenario = false;
+    Scenario base = nominal;
+    if (kc.span_s > 0.0) base.duration_s = kc.span_s;
+    const RunResult r0 = run_scenario(base, rs, SIXDOF_TEST_DATA_DIR);
+    ASSERT_TRUE(r0.ok) << r0.status;
+    int accepted = 0;
+    for (const ScenarioParameter& p : nominal.parameters) {
+      if (!p.refused.empty()) continue;
+      ++accepted;
+      const sweeps::VariantSpec spec = one_dispersion(kc.id, p.name);
+      sweeps::validate(spec, catalog(), SIXDOF_TEST_DATA_DIR);  // accepted: validation agrees
+      // A number whose effect over the span is real but small (a time-scale
+      // offset, GM of the Sun over half an hour) is tried again with a larger
+      // delta, up to 1e-2 relative: a real effect grows with it, rounding does not.
+      // The signal that moved most, Euler angles aside (they wrap at +-180 deg)
+      // unless nothing else moved (an attitude that only they record).
+      const auto most_moved = [&](const std::vector<double>& d) {
+        std::size_t any = 0, other = 0;
+        for (std::size_t c = 0; c < d.size(); ++c) {
+          if (d[c] > d[any]) any = c;
+          if (r0.history.names[c].find("eulerAngle") == std::string::npos && d[c] > d[other]) other = c;
+        }
+        return d[other] > 1e-10 ? other : any;
+      };
+      double h = small_delta(nominal, p);
+      RunResult r1, r2;
+      std::vector<double> d1, d2;
+      std::size_t k = 0;
+      for (int attempt = 0; attempt < 3; ++attempt, h *= 30.0) {
+        r1 = run_with(nominal, spec, h, kc);
+        r2 = run_with(nominal, spec, 2.0 * h, kc);
+        ASSERT_TRUE(r1.ok && r2.ok) << p.name << ": " << r1.status << " / " << r2.status;
+        d1 = relative_response(r1.history, r0.history);
+        d2 = relative_response(r2.history, r0.history);
+        k = most_moved(d1);
+        if (d1[k] > 1e-10) break;
+      }
+      if (d1[k] <= 1e-10) h /= 30.0;  // the delta of the last attempt, for the messages
+      const bool no_effect = std::any_of(std::begin(kNoEffect), std::end(kNoEffect), [&](const NoEffect& n) {
+        return n.id == std::string(kc.id) && n.name == p.name;
+      });
+      if (no_effect) {
+        EXPECT_LT(d1[k], 1e-10) << p.name << " is listed as without effect in " << kc.id << " but moves it";
+        continue;
+      }
+      // Moved: far above rounding (1e-16 relative, amplified by at most ~1e4
+      // over a run) and, where the change is small enough that amplified
+      // rounding could pass for it (below 1e-6), linearly: twice the delta,
+      // twice the change, within 25 % (rounding does not scale). Larger
+      // changes may be nonlinear (the circumnavigation's mode logic of case
+      // 15); event times move a recorded step across a sample: not linear.
+      EXPECT_GT(d1[k], 1e-10) << p.name << " does not move the run (largest change " << d1[k] << " in "
+                              << r0.history.names[k] << ")";
+      const bool a_time = p.key.find("time_s") != std::string::npos || p.key == "start_s" || p.key == "duration_s";
+      if (!a_time && d1[k] < 1e-6)
+        EXPECT_NEAR(d2[k] / d1[k], 2.0, 0.5) << p.name << ": " << r0.history.names[k] << " moves by " << d1[k]
+                                             << " for delta " << h << " and " << d2[k] << " for " << 2 * h;
+    }
+    EXPECT_GT(accepted, 5);
+  }
+}
+
+// ---------------------------------------------------------------------------
+// A dispersed sample equals the same value written into the case file (or,
+// for a model constant, set as the scenario's override of the model's value):
+// the same numbers, bit for bit, and different from the nominal run.
+
+// The case file's text with one number changed, edited as text (not through
+// the TOML library the dispersion uses): `key` in [section] (the n-th
+// [[section]] for an array of tables), the component of a [x, y, z] array,
+// inserted after the header when the file leaves it out.
+std::string edited_text(const std::string& text, const std::string& section, int occurrence, const std::string& key,
+                        int component, double value) {
+  std::istringstream in(text);
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  std::ostringstream v;
+  v.precision(17);
+  v << value;
+  int seen = -1;
+  bool in_section = false, done = false;
+  std::size_t header = lines.size();
+  for (std::size_t i = 0; i < lines.size() && !done; ++i) {
+    const std::string& l = lines[i];
+    if (l.rfind("[", 0) == 0) {
+      const bool match = l == "[" + section + "]" || l == "[[" + section + "]]";
+      if (match) ++seen;
+      if (in_section) break;  // the section ended without the key
+      in_section = match && seen == occurrence;
+      if (in_section) header = i;
+      continue;
+    }
+    if (!in_section || l.rfind(key + " =", 0) != 0) continue;
+    const std::string rest = l.substr(key.size() + 3);
+    if (component < 0) {
+      lines[i] = key + " = " + v.str();
+    } else {
+      const std::size_t open = rest.find('['), close = rest.find(']');
+      std::vector<std::string> items;
+      std::stringstream elems(rest.substr(open + 1, close - open - 1));
+      for (std::string e; std::getline(elems, e, ',');) items.push_back(e);
+      items[static_cast<std::size_t>(component)] = " " + v.str();
+      std::string joined;
+      for (std::size_t k = 0; k < items.size(); ++k) joined += (k ? "," : "") + items[k];
+      lines[i] = key + " = [" + joined + "]";
+    }
+    done = true;
+  }
+  if (!done && header < lines.size()) {  // the section has no such key: insert it
+    std::string line = key + " = " + v.str();
+    if (component >= 0) {
+      std::string xs[3] = {"0.0", "0.0", "0.0"};
+      xs[component] = v.str();
+      line = key + " = [" + xs[0] + ", " + xs[1] + ", " + xs[2] + "]";
+    }
+    lines.insert(lines.begin() + static_cast<long>(header) + 1, line);
+  }
+  std::string out;
+  for (const std::string& l : lines) out += l + "\n";
+  return out;
+}
+
+struct DirectCase {
+  const char* id;
+  const char* parameter;
+  double delta;
+};
+constexpr DirectCase kDirectCases[] = {
+    // coefficient body: an initial condition, an environment number (inserted), a steady wind, model constants
+    {"atmos-07", "initial.velocity_ned_ft_s.E", 3.0},
+    {"atmos-07", "environment.density_factor", 0.05},
+    {"atmos-07", "environment.wind_ned_ft_s.N", 4.0},
+    {"atmos-07", "aero.CD", 0.02},
+    {"atmos-07", "inertia.XMASS", 0.1},
+    // aircraft: the trim point, the position, an event, a wind where the case has none, a hot day, models
+    {"atmos-13p1", "trim.true_airspeed_ft_s", 10.0},
+    {"atmos-13p1", "trim.heading_deg", 2.0},
+    {"atmos-13p1", "initial.latitude_deg", 0.5},
+    {"atmos-13p1", "events[0].delta_ft", 20.0},
+    {"atmos-13p1", "environment.wind_ned_ft_s.E", 5.0},
+    {"atmos-13p1", "environment.temperature_offset_K", 10.0},
+    {"atmos-13p1", "vehicle.cg_percent_mac", 2.0},
+    {"atmos-13p1", "inertia.XMASS", 20.0},
+    {"atmos-13p1", "aero.cbar", 0.1},
+    {"atmos-13p1", "control.thetaCmdAltErrGain", -0.01},
+    // rocket: thrust, Isp, staging, the launch attitude, a mass-property constant
+    {"atmos-17", "propulsion.stage1_thrust_N", 1e5},
+    {"atmos-17", "propulsion.stage2_isp_s", 5.0},
+    {"atmos-17", "staging.coast_after_stage1_burnout_s", 2.0},
+    {"atmos-17", "initial.euler_deg.pitch", 0.5},
+    {"atmos-17", "inertia.stg1burnoutMass", 500.0},
+    // orbital: drag coefficient, solar flux and Ap (MET), the initial velocity, the mass
+    {"orbit-07C", "vehicle.drag_cd", 0.1},
+    {"orbit-07C", "environment.f107_sfu", 20.0},
+    {"orbit-07C", "environment.geomagnetic_ap", 5.0},
+    {"orbit-07C", "initial.velocity_eci_m_s.Y", 0.5},
+    {"orbit-07C", "inertia.XMASS", 0.01},
+};
+
+class DirectEdit : public ::testing::TestWithParam<DirectCase> {};
+
+TEST_P(DirectEdit, SampleEqualsTheValueWrittenIntoTheCase) {
+  const DirectCase& dc = GetParam();
+  const KindCase kc = *std::find_if(std::begin(kKindCases), std::end(kKindCases),
+                                    [&](const KindCase& k) { return std::string(k.id) == dc.id; });
+  const Scenario& nominal = catalog().find(dc.id);
+  const sweeps::VariantSpec spec = one_dispersion(dc.id, dc.parameter);
+  sweeps::validate(spec, catalog(), SIXDOF_TEST_DATA_DIR);
+  const RunResult sample = run_with(nominal, spec, dc.delta, kc);
+  ASSERT_TRUE(sample.ok) << sample.status;
+
+  // The same value set directly.
+  Scenario direct = nominal;
+  const std::string name = dc.parameter;
+  const std::size_t dot = name.find('.');
+  const std::string prefix = name.substr(0, dot), var = name.substr(dot + 1);
+  bool model_constant = false;
+  for (ModelRole role : kModelRoles)
+    if (prefix == model_role_prefix(role)) {
+      model_constant = true;
+      // The model's own value (daveml), plus the delta, as the scenario's override.
+      daveml::LoadOptions with_the_case_overrides;  // (the orbital sphere's inertia needs them to compile)
+      with_the_case_overrides.overrides = nominal.overrides.of(role);
+      const daveml::Model m = daveml::Model::load(fs::path(SIXDOF_TEST_DATA_DIR) / "models" / model_file(nominal, role),
+                                                  with_the_case_overrides);
+      const double value = m.make_workspace()[static_cast<std::size_t>(m.require(var))];
+      auto& overrides = direct.overrides.of(role);
+      const auto it = std::find_if(overrides.begin(), overrides.end(), [&](const auto& o) { return o.first == var; });
+      if (it != overrides.end()) it->second += dc.delta;
+      else overrides.emplace_back(var, value + dc.delta);
+    }
+  if (!model_constant) {
+    const ScenarioParameter* p = reference::find_parameter(nominal, name);
+    ASSERT_TRUE(p) << name;
+    std::string section = p->table;
+    int occurrence = 0;
+    if (const std::size_t b = section.find('['); b != std::string::npos) {
+      occurrence = std::stoi(section.substr(b + 1));
+      section = section.substr(0, b);
+    }
+    std::string text = edited_text(nominal.source_text, section, occurrence, p->key, p->component, p->nominal + dc.delta);
+    if (!p->present && !p->inserted_with_key.empty())
+      text = std::regex_replace(text, std::regex(p->inserted_with_key + " = \"[a-z-]*\""),
+                                p->inserted_with_key + " = \"" + p->inserted_with_value + "\"");
+    const fs::path dir = fs::temp_directory_path() / ("sixdof_direct_" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    const fs::path file = dir / nominal.file.filename();
+    std::ofstream(file) << text;
+    direct = reference::load_scenario(file);
+    fs::remove_all(dir);
+  }
+  RunSettings rs;
+  rs.step_s = kc.step_s;
+  rs.step_from_scenario = false;
+  if (kc.span_s > 0.0) direct.duration_s = kc.span_s;
+  const RunResult set_directly = run_scenario(direct, rs, SIXDOF_TEST_DATA_DIR);
+  ASSERT_TRUE(set_directly.ok) << set_directly.status;
+  Scenario base = nominal;
+  if (kc.span_s > 0.0) base.duration_s = kc.span_s;
+  const RunResult nominal_run = run_scenario(base, rs, SIXDOF_TEST_DATA_DIR);
+
+  ASSERT_EQ(sample.history.names, set_directly.history.names);
+  ASSERT_EQ(sample.history.rows(), set_directly.history.rows());
+  bool moved = false;
+  for (std::size_t k = 0; k < sample.history.columns.size(); ++k)
+    for (std::size_t i = 0; i < sample.history.rows(); ++i) {
+      const double a = sample.history.columns[k][i], b = set_directly.history.columns[k][i];
+      ASSERT_TRUE(a == b || (std::isnan(a) && std::isnan(b)))
+          << dc.parameter << ": " << sample.history.names[k] << " at t = " << sample.history.time_s[i] << ": sample " << a
+          << ", set directly " << b;
+      moved = moved || a != nominal_run.history.columns[k][i];
+    }
+  EXPECT_TRUE(moved) << dc.parameter << " did not move " << dc.id;
+}
+
+INSTANTIATE_TEST_SUITE_P(Dispersion, DirectEdit, ::testing::ValuesIn(kDirectCases),
+                         [](const ::testing::TestParamInfo<DirectCase>& i) {
+                           std::string n = std::string(i.param.id) + "_" + i.param.parameter;
+                           for (char& c : n)
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return n;
+                         });
+
+INSTANTIATE_TEST_SUITE_P(Dispersion, EveryKind, ::testing::ValuesIn(kKindCases),
+                         [](const ::testing::TestParamInfo<KindCase>& i) {
+                           std::string n = i.param.id;
+                           std::replace(n.begin(), n.end(), '-', '_');
+                           return n;
+                         });
+
+}  // namespace
+}  // namespace sixdof

@@ -46,6 +46,17 @@ int cmd_ic(const CommonOptions& opt, const IcCommandOptions& ic) {
       throw std::invalid_argument(*ic.spec_file + ": variant " + std::to_string(chosen->index) + " is of case " +
                                   chosen->case_id + ", not " + ic.case_id);
     std::tie(scenario, settings) = sweeps::materialize(spec, *chosen, catalog.find(chosen->case_id), data_dir);
+    // An initial-state file that `run --ic` would not reproduce the sample from is not written.
+    const std::vector<std::string> beyond = sweeps::beyond_initial_state(spec, *chosen);
+    if (!beyond.empty()) {
+      std::string names;
+      for (const std::string& n : beyond) names += (names.empty() ? "" : ", ") + n;
+      const std::string why = *ic.spec_file + ": variant " + std::to_string(chosen->index) + " also changes " + names +
+                              ", which an initial-state file does not carry; replay it with 'sixdof mc " +
+                              *ic.spec_file + " --sample " + std::to_string(chosen->sample) + "'";
+      if (ic.out_file) throw std::invalid_argument(why + " (no file written)");
+      std::cerr << "sixdof: note: " << why << "\n";
+    }
   }
   const InitialStateReport report = initial_state_report(scenario, settings, data_dir);
   const std::string text = initial_conditions_text(report, format);

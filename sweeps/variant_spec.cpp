@@ -66,9 +66,9 @@ std::optional<ModelConstant> model_constant_of(const std::string& p) {
   return std::nullopt;
 }
 
-// Nominal values of DAVE-ML constants, read once per (file, varID), the model
-// loaded with the case's own overrides of it (some models compile only with
-// them: the orbital sphere's inertia). The variable must be one a load can
+// Nominal values of DAVE-ML constants as the file gives them, read once per
+// (file, varID), the model loaded with the case's overrides of its other
+// variables (some models compile only with them: the orbital sphere's inertia). The variable must be one a load can
 // override (a constant or an input default): a second load with the override
 // checks that, and names the file if not.
 double model_constant(const std::filesystem::path& file, const std::string& var_id,
@@ -78,8 +78,11 @@ double model_constant(const std::filesystem::path& file, const std::string& var_
   std::lock_guard<std::mutex> lock(mutex);
   const auto key = std::make_pair(file.string(), var_id);
   if (auto it = cache.find(key); it != cache.end()) return it->second;
+  // The file's own value: the case's overrides of other variables only (the
+  // cache is per file, shared by every case that uses it).
   daveml::LoadOptions options;
-  options.overrides = case_overrides;
+  for (const auto& o : case_overrides)
+    if (o.first != var_id) options.overrides.push_back(o);
   const daveml::Model m = daveml::Model::load(file, options);
   const std::vector<double> ws = m.make_workspace();
   const double v = ws[static_cast<std::size_t>(m.require(var_id))];
@@ -400,6 +403,14 @@ std::pair<Scenario, RunSettings> materialize(const VariantSpec& spec, const Vari
                              model_constant(data_dir / "models" / model_file(s, c->role), c->var_id, overrides) + delta);
   }
   return {std::move(s), rs};
+}
+
+std::vector<std::string> beyond_initial_state(const VariantSpec& spec, const Variant& v) {
+  std::vector<std::string> out;
+  for (std::size_t j = 0; j < spec.dispersions.size(); ++j)
+    if (v.deltas[j] != 0.0 && spec.dispersions[j].parameter.rfind("initial.", 0) != 0)
+      out.push_back(spec.dispersions[j].parameter);
+  return out;
 }
 
 }  // namespace sixdof::sweeps

@@ -105,4 +105,10 @@ double draw_delta(const VariantSpec& spec, std::size_t j, long sample);
 std::pair<Scenario, RunSettings> materialize(const VariantSpec& spec, const Variant& v, const Scenario& nominal,
                                              const std::filesystem::path& data_dir);
 
+// The dispersions of v (non-zero deltas) that an initial-state file
+// (`sixdof ic`, `run --ic`) cannot carry: everything but the case's initial
+// conditions (model constants, environment, trim point, propulsion, events,
+// ...). Empty: the file reproduces the variant's run.
+std::vector<std::string> beyond_initial_state(const VariantSpec& spec, const Variant& v);
+
 }  // namespace sixdof::sweeps

@@ -19,6 +19,7 @@
 #include "core/scenario/run.hpp"
 #include "core/vehicle/daveml/model.hpp"
 #include "reference/catalog.hpp"
+#include "sweeps/variant_options.hpp"
 #include "sweeps/variant_spec.hpp"
 #include "tests/support/catalog.hpp"
 
@@ -58,9 +59,9 @@ struct NoEffect {
   const char* why;
 };
 constexpr NoEffect kNoEffect[] = {
-    {"orbit-07C", "vehicle.inertia_overrides.XIXX", "torque-free rotation about a principal axis (LVLH-held)"},
-    {"orbit-07C", "vehicle.inertia_overrides.XIYY", "torque-free rotation about a principal axis (LVLH-held)"},
-    {"orbit-07C", "vehicle.inertia_overrides.XIZZ", "torque-free rotation about a principal axis (LVLH-held)"},
+    {"orbit-07C", "vehicle.inertia_overrides.XIXX", "an isotropic sphere: its torque-free rate stays constant"},
+    {"orbit-07C", "vehicle.inertia_overrides.XIYY", "an isotropic sphere: its torque-free rate stays constant"},
+    {"orbit-07C", "vehicle.inertia_overrides.XIZZ", "an isotropic sphere: its torque-free rate stays constant"},
     // TT - UTC shifts precession-nutation and the Sun's place for MET by a
     // fraction of a second: below 1e-10 of any signal over these spans.
     {"orbit-07C", "orbit.tai_minus_utc_s", "moves the run below 1e-10 over 30 min"},
@@ -392,6 +393,105 @@ INSTANTIATE_TEST_SUITE_P(Dispersion, DirectEdit, ::testing::ValuesIn(kDirectCase
                              if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
                            return n;
                          });
+
+// ---------------------------------------------------------------------------
+// Every axis either changes a kind's run or is declared not honoured by it
+// (flight_kind.cpp), and then changes nothing: the table is checked in both
+// directions. A grid value on an axis a case does not honour is refused.
+
+// The run settings (and, for the constants, the scenario) with a non-default value on `axis`.
+void set_non_default(RunAxis axis, RunSettings& rs, Scenario& s) {
+  switch (axis) {
+    case RunAxis::Integrator: rs.integrator = IntegratorKind::Rk2Heun; return;
+    case RunAxis::Atmosphere: rs.atmosphere = sweeps::parse_atmosphere_form("table-1000m"); return;
+    case RunAxis::UpperAtmosphere: rs.atmosphere = sweeps::parse_atmosphere_form("equations+vacuum-above-86km"); return;
+    case RunAxis::GravityDirection: rs.gravity_direction = GravityDirection::GeocentricRadial; return;
+    case RunAxis::Constants: sweeps::apply_constants_set(s, sweeps::ConstantsSet::Spreadsheet); return;
+    case RunAxis::RecordingLag: rs.recording_lag_steps = 1; return;
+    case RunAxis::TrimDefinition: rs.trim_definition = TrimDefinition::ZeroInertialRate; return;
+    case RunAxis::ControlLaw: rs.control_law_continuous = true; return;
+    case RunAxis::InertiaRateTerm: rs.rocket.inertia_rate = InertiaRateTerm::Full; return;
+  }
+}
+
+constexpr RunAxis kAxes[] = {RunAxis::Integrator,       RunAxis::Atmosphere,     RunAxis::UpperAtmosphere,
+                             RunAxis::GravityDirection, RunAxis::Constants,      RunAxis::RecordingLag,
+                             RunAxis::TrimDefinition,   RunAxis::ControlLaw,     RunAxis::InertiaRateTerm};
+
+TEST_P(EveryKind, EveryAxisChangesTheRunExactlyWhenTheKindHonoursIt) {
+  const KindCase& kc = GetParam();
+  const Scenario& nominal = catalog().find(kc.id);
+  RunSettings rs;
+  rs.step_s = kc.step_s;
+  rs.step_from_scenario = false;
+  Scenario base = nominal;
+  if (kc.span_s > 0.0) base.duration_s = kc.span_s;
+  const RunResult r0 = run_scenario(base, rs, SIXDOF_TEST_DATA_DIR);
+  ASSERT_TRUE(r0.ok) << r0.status;
+  for (RunAxis axis : kAxes) {
+    RunSettings changed = rs;
+    Scenario s = base;
+    set_non_default(axis, changed, s);
+    const RunResult r1 = run_scenario(s, changed, SIXDOF_TEST_DATA_DIR);
+    ASSERT_TRUE(r1.ok) << run_axis_name(axis) << ": " << r1.status;
+    const std::vector<double> d = relative_response(r1.history, r0.history);
+    const double moved = *std::max_element(d.begin(), d.end());
+    const bool equatorial = axis == RunAxis::GravityDirection && nominal.initial.position.lat_rad == 0.0;
+    if (equatorial)  // on the equator (cases 7, 8, 17) the J2 vector is radial: both directions are one
+      EXPECT_LT(moved, 1e-13) << kc.id;
+    else if (honours(nominal.kind, axis))
+      EXPECT_GT(moved, 1e-12) << kc.id << " honours " << run_axis_name(axis) << " but it changes nothing";
+    else
+      EXPECT_EQ(moved, 0.0) << kc.id << " does not honour " << run_axis_name(axis) << " but it changes the run";
+  }
+}
+
+TEST(DispersionEveryKind, GridValueOnAnAxisTheCaseDoesNotHonourIsRefused) {
+  sweeps::VariantSpec spec;
+  spec.cases = {"orbit-07C"};
+  spec.atmospheres = {"equations", "table-1000m"};
+  try {
+    sweeps::validate(spec, catalog(), SIXDOF_TEST_DATA_DIR);
+    ADD_FAILURE() << "an atmosphere table accepted for an orbital case";
+  } catch (const sweeps::SpecError& e) {
+    EXPECT_NE(std::string(e.what()).find("grid.atmosphere"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("orbit-07C"), std::string::npos) << e.what();
+  }
+  spec.cases = {"atmos-09"};
+  spec.atmospheres = {"equations+vacuum-above-86km"};
+  EXPECT_THROW(sweeps::validate(spec, catalog(), SIXDOF_TEST_DATA_DIR), sweeps::SpecError);
+  spec.cases = {"atmos-17"};
+  EXPECT_NO_THROW(sweeps::validate(spec, catalog(), SIXDOF_TEST_DATA_DIR));
+  spec.cases = {"orbit-07C"};
+  spec.atmospheres = {"equations"};
+  spec.constants = {"spreadsheet"};
+  EXPECT_THROW(sweeps::validate(spec, catalog(), SIXDOF_TEST_DATA_DIR), sweeps::SpecError);
+}
+
+TEST(DispersionEveryKind, ParameterAKindDoesNotReadIsRefusedNamingIt) {
+  const auto refused = [](const char* id, const char* parameter, const char* needle) {
+    try {
+      sweeps::validate(one_dispersion(id, parameter), catalog(), SIXDOF_TEST_DATA_DIR);
+      ADD_FAILURE() << parameter << " accepted for " << id;
+    } catch (const sweeps::SpecError& e) {
+      EXPECT_NE(std::string(e.what()).find(parameter), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(id), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  refused("atmos-13p1", "initial.velocity_ned_ft_s.N", "starts from its trim");
+  refused("atmos-13p1", "trim.initial_guess_alpha_deg", "converged trim does not depend on it");
+  refused("atmos-13p1", "control.designAngleOfAttack", "set from the trim");
+  refused("atmos-17", "propulsion.stage1_propellant_kg", "inertia.stg1burnoutMass");
+  refused("atmos-17", "prop.stg1maxThrust", "propulsion.stage1_thrust_N");
+  refused("atmos-17", "control.anything", "no control model");
+  refused("orbit-07C", "aero.CD", "no aero model");
+  refused("orbit-09C", "environment.f107_sfu", "MET");
+  refused("orbit-07C", "initial.velocity_ned_ft_s.N", "unknown dispersion parameter");
+  refused("atmos-08", "environment.wind_ned_ft_s.N", "unknown dispersion parameter");  // a linear shear
+  refused("atmos-09", "duration_s", "time grid");
+  refused("atmos-09", "aero.NOSUCHVAR", "NOSUCHVAR");
+}
 
 INSTANTIATE_TEST_SUITE_P(Dispersion, EveryKind, ::testing::ValuesIn(kKindCases),
                          [](const ::testing::TestParamInfo<KindCase>& i) {

@@ -555,6 +555,26 @@ TEST(IcCommand, MonteCarloSampleStartsTheSameRunAsTheBatch) {
   fs::remove_all(dir);
 }
 
+TEST(IcCommand, RefusesAFileThatCannotReplayTheSample) {
+  // A model constant (and any number beyond the initial conditions) is not
+  // in an initial-state file: `run --ic` would not reproduce the sample, so
+  // no file is written, and the message says how to replay it instead.
+  const fs::path dir = scratch("mc-model");
+  {
+    std::ofstream spec(dir / "mc.toml");
+    spec << "name = \"ic-test\"\ncases = [\"atmos-09\"]\n[monte_carlo]\nsamples = 4\nseed = 7\n"
+            "[[monte_carlo.dispersion]]\nparameter = \"initial.velocity_ned_ft_s.E\"\ndistribution = \"normal\"\nsigma = 10.0\n"
+            "[[monte_carlo.dispersion]]\nparameter = \"aero.CD\"\ndistribution = \"normal\"\nsigma = 0.01\n";
+  }
+  const std::string d = dir.string();
+  const Outcome o = run_cli("ic atmos-09 --spec " + d + "/mc.toml --sample 2 --format toml -o " + d + "/s2.ic.toml " + kDataOpt);
+  EXPECT_EQ(o.exit_code, 2) << o.output;
+  EXPECT_NE(o.output.find("aero.CD"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("--sample 2"), std::string::npos) << o.output;
+  EXPECT_FALSE(fs::exists(dir / "s2.ic.toml"));
+  fs::remove_all(dir);
+}
+
 TEST(IcCommand, BadInputIsOneClearErrorWithExitTwo) {
   Outcome o = run_cli("ic atmos-99 " + kDataOpt);
   EXPECT_EQ(o.exit_code, 2);

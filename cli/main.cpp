@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
+#include "core/integrators/steppers.hpp"
 
 int main(int argc, char** argv) {
   using namespace sixdof::cli;
@@ -16,7 +17,11 @@ int main(int argc, char** argv) {
     sub->add_option("--cases", opt.cases_dir, "scenario catalog directory (default: $SIXDOF_CASES, then reference/cases)");
     sub->add_flag("-q,--quiet", opt.quiet, "print only errors and the final summary");
     if (!with_run_settings) return;
-    sub->add_option("--integrator", opt.integrator, "euler | rk2 | rk4 | dp54")->capture_default_str();
+    std::string integrators;  // from the integrator table (core/integrators/steppers.hpp)
+    for (const sixdof::IntegratorInfo& i : sixdof::kIntegrators)
+      integrators += std::string(integrators.empty() ? "" : "\n  ") + i.name + ": " + i.words + " (order " +
+                     std::to_string(i.order) + ")";
+    sub->add_option("--integrator", opt.integrator, integrators)->capture_default_str();
     sub->add_option("--step", opt.step_s, "integration step [s] (initial step for dp54 and rkf78); default: the case's own (5 ms atmospheric, 1 s orbital)");
     sub->add_option("--atmosphere", opt.atmosphere,
                     "equations | table-<step>m (e.g. table-1000m) | table-1000m-500m | table:<metres,...>;\n"
@@ -110,7 +115,7 @@ int main(int argc, char** argv) {
     sub->add_flag("--resume", b.resume, "finish an interrupted store without redoing finished variants");
     sub->add_flag("--no-lanes", b.no_lanes, "run every variant alone on the scalar path (agrees with the lane path to 1e-12; for benchmarks and checks)");
     sub->add_option("--case", b.cases, "case ids (or 'all'), instead of a spec file");
-    sub->add_option("--integrators", b.integrators, "grid: integrators")->delimiter(',');
+    sub->add_option("--integrators", b.integrators, "grid: integrators (" + sixdof::integrator_names() + ")")->delimiter(',');
     sub->add_option("--steps", b.steps_s, "grid: steps [s]")->delimiter(',');
     sub->add_option("--atmospheres", b.atmospheres, "grid: atmosphere forms")->delimiter(',');
     sub->add_option("--gravity-directions", b.gravity_directions, "grid: full, geocentric")->delimiter(',');

@@ -187,8 +187,7 @@ std::vector<Choice> candidate_choices(const Scenario& scenario, const RunSetting
     c.push_back({"control law", key.str(), words.str(), [frame_s](Scenario&, RunSettings& s) {
                    // Applied after the integrator choice: a whole number of its steps, a single-step scheme.
                    const double steps = frame_s / s.step_s;
-                   const bool single_step = s.integrator == IntegratorKind::Euler || s.integrator == IntegratorKind::Rk2Heun ||
-                                            s.integrator == IntegratorKind::Rk3 || s.integrator == IntegratorKind::Rk4;
+                   const bool single_step = integrator_info(s.integrator).holds_sampled_inputs;
                    if (!single_step || steps < 1.0 - 1e-9 || std::abs(steps - std::round(steps)) > 1e-9) return false;
                    s.control_law_continuous = false;
                    s.control_frame_s = frame_s;

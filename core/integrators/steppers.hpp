@@ -12,11 +12,39 @@
 namespace sixdof {
 
 enum class IntegratorKind { Euler, Rk2Heun, Rk3, Rk4, AdamsBashforthMoulton4, DormandPrince54, Fehlberg78 };
-// "euler" | "rk2" | "rk3" | "rk4" | "abm4" | "dp54" | "rkf78"
+
+// The integrators in one table: the CLI help, the spec reader, the run
+// loop's dispatch, the control-law timing and the lane eligibility read it.
+struct IntegratorInfo {
+  IntegratorKind kind;
+  const char* name;    // in options and specs
+  const char* words;   // for help texts
+  int order;
+  bool adaptive;       // error-controlled step (ErrorControl); the step given is the first one
+  bool multistep;      // a derivative history (restarted at every event, run_loop.hpp)
+  // Fixed-step, single-step: inputs sampled at a step's start (a control law
+  // sampled per frame) may be held through its stages.
+  bool holds_sampled_inputs;
+  bool lanes;          // the lane kernels (core/lanes/) step it
+};
+inline constexpr IntegratorInfo kIntegrators[] = {
+    {IntegratorKind::Euler, "euler", "forward Euler", 1, false, false, true, true},
+    {IntegratorKind::Rk2Heun, "rk2", "Heun RK2", 2, false, false, true, true},
+    {IntegratorKind::Rk3, "rk3", "Kutta RK3", 3, false, false, true, true},
+    {IntegratorKind::Rk4, "rk4", "classical RK4", 4, false, false, true, true},
+    {IntegratorKind::AdamsBashforthMoulton4, "abm4", "Adams-Bashforth-Moulton 4 (PECE, RK4 start)", 4, false, true,
+     false, true},
+    {IntegratorKind::DormandPrince54, "dp54", "Dormand-Prince 5(4), adaptive", 5, true, false, false, false},
+    {IntegratorKind::Fehlberg78, "rkf78", "Fehlberg 7(8), adaptive", 7, true, false, false, false},
+};
+const IntegratorInfo& integrator_info(IntegratorKind kind);
+// One of the names of kIntegrators; std::invalid_argument listing them otherwise.
 IntegratorKind integrator_from_name(const std::string& name);
-bool is_adaptive(IntegratorKind kind);
-std::string integrator_name(IntegratorKind kind);
-int integrator_order(IntegratorKind kind);
+// "euler, rk2, rk3, rk4, abm4, dp54, rkf78" (for help and error texts).
+std::string integrator_names();
+inline bool is_adaptive(IntegratorKind kind) { return integrator_info(kind).adaptive; }
+inline std::string integrator_name(IntegratorKind kind) { return integrator_info(kind).name; }
+inline int integrator_order(IntegratorKind kind) { return integrator_info(kind).order; }
 
 // Forward Euler:   0 |
 //                  --+--

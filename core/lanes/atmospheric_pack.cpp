@@ -66,9 +66,7 @@ bool supported_width(std::size_t lanes) { return lanes == 2 || lanes == 4 || lan
 int default_lanes() { return best_lane_isa() == LaneIsa::Avx512 ? 8 : 4; }
 
 bool lane_eligible(const Scenario& s, const RunSettings& settings) {
-  const IntegratorKind k = settings.integrator;
-  const bool fixed_explicit = k == IntegratorKind::Euler || k == IntegratorKind::Rk2Heun || k == IntegratorKind::Rk3 ||
-                              k == IntegratorKind::Rk4 || k == IntegratorKind::AdamsBashforthMoulton4;
+  const bool fixed_explicit = integrator_info(settings.integrator).lanes;
   // The kernels model the standard day only (no atmosphere perturbation) and
   // have no per-lane excursion slot (stop_outside_tables).
   return s.runnable && runs_in_lanes(s.kind) && s.atmosphere_perturbation.nominal() && fixed_explicit &&

@@ -39,9 +39,7 @@ AircraftFlight::AircraftFlight(const Scenario& scenario, const AircraftModel& mo
       model_(model),
       atmosphere_(settings.atmosphere.with_perturbation(scenario.atmosphere_perturbation)),
       ws_(model.make_workspace()) {
-  const bool single_step = settings.integrator == IntegratorKind::Euler ||
-                           settings.integrator == IntegratorKind::Rk2Heun ||
-                           settings.integrator == IntegratorKind::Rk3 || settings.integrator == IntegratorKind::Rk4;
+  const bool single_step = integrator_info(settings.integrator).holds_sampled_inputs;
   if (settings.control_frame_s != 0.0) {
     const double steps = settings.control_frame_s / settings.step_s;
     if (settings.control_law_continuous || !single_step || !(settings.control_frame_s > 0.0) ||

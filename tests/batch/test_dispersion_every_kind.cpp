@@ -205,9 +205,10 @@ TEST_P(EveryKind, EveryListedNumberMovesTheRunLinearly) {
       EXPECT_GT(d1[k], 1e-10) << p.name << " does not move the run (largest change " << d1[k] << " in "
                               << r0.history.names[k] << ")";
       const bool a_time = p.key.find("time_s") != std::string::npos || p.key == "start_s" || p.key == "duration_s";
-      if (!a_time && d1[k] < 1e-6)
+      if (!a_time && d1[k] < 1e-6) {
         EXPECT_NEAR(d2[k] / d1[k], 2.0, 0.5) << p.name << ": " << r0.history.names[k] << " moves by " << d1[k]
                                              << " for delta " << h << " and " << d2[k] << " for " << 2 * h;
+      }
     }
     EXPECT_GT(accepted, 5);
   }
@@ -437,12 +438,13 @@ TEST_P(EveryKind, EveryAxisChangesTheRunExactlyWhenTheKindHonoursIt) {
     const std::vector<double> d = relative_response(r1.history, r0.history);
     const double moved = *std::max_element(d.begin(), d.end());
     const bool equatorial = axis == RunAxis::GravityDirection && nominal.initial.position.lat_rad == 0.0;
-    if (equatorial)  // on the equator (cases 7, 8, 17) the J2 vector is radial: both directions are one
+    if (equatorial) {  // on the equator (cases 7, 8, 17) the J2 vector is radial: both directions are one
       EXPECT_LT(moved, 1e-13) << kc.id;
-    else if (honours(nominal.kind, axis))
+    } else if (honours(nominal.kind, axis)) {
       EXPECT_GT(moved, 1e-12) << kc.id << " honours " << run_axis_name(axis) << " but it changes nothing";
-    else
+    } else {
       EXPECT_EQ(moved, 0.0) << kc.id << " does not honour " << run_axis_name(axis) << " but it changes the run";
+    }
   }
 }
 

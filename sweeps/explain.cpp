@@ -118,10 +118,10 @@ std::vector<Choice> candidate_choices(const Scenario& scenario, const RunSetting
                  }});
   if (has(RunAxis::Constants))
     c.push_back({"constants", "sweep --constants spreadsheet", "workbook constants (3.28084 ft/m, Earth rate 0.004178073 deg/s)",
-               [](Scenario& sc, RunSettings&) {
-                 apply_constants_set(sc, ConstantsSet::Spreadsheet);
-                 return true;
-               }});
+                 [](Scenario& sc, RunSettings&) {
+                   apply_constants_set(sc, ConstantsSet::Spreadsheet);
+                   return true;
+                 }});
   // Recording lag, stated in seconds: 1 and 2 steps of the case's step, and
   // 2 frames of a 10 ms tool (0.02 s). Applied after the integrator choice,
   // so it is a whole number of the run's own steps or not combinable.

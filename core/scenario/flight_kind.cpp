@@ -22,8 +22,8 @@ Overloaded(F...) -> Overloaded<F...>;
 template <class Kind>
 const Kind& kind_of(const Scenario& s) {
   if (const Kind* k = std::get_if<Kind>(&s.kind)) return *k;
-  throw std::invalid_argument(s.id + ": not a" + std::string(Kind::kName == "aircraft" || Kind::kName == "orbital" ? "n " : " ") +
-                              std::string(Kind::kName) + " case (it is " + std::string(kind_name(s.kind)) + ")");
+  throw std::invalid_argument(s.id + ": the flight is " + std::string(kind_name(s.kind)) + ", not " +
+                              std::string(Kind::kName));
 }
 
 // Atmospheric observation fields of a flight's state at t = 0, common to the

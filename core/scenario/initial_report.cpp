@@ -4,9 +4,8 @@
 #include <cstdio>
 
 #include "core/earth/lvlh.hpp"
-#include "core/scenario/aircraft_flight.hpp"
+#include "core/scenario/flight_kind.hpp"
 #include "core/scenario/orbital_flight.hpp"
-#include "core/scenario/rocket_flight.hpp"
 
 namespace sixdof {
 namespace {

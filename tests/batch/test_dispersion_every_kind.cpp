@@ -83,6 +83,18 @@ sweeps::VariantSpec one_dispersion(const std::string& id, const std::string& par
   return spec;
 }
 
+// The test's run settings for a kind case (RK4 at its coarse step) and the case cut to its span.
+RunSettings settings_of(const KindCase& kc) {
+  RunSettings rs;
+  rs.step_s = kc.step_s;
+  rs.step_from_scenario = false;
+  return rs;
+}
+Scenario spanned(Scenario s, const KindCase& kc) {
+  if (kc.span_s > 0.0) s.duration_s = kc.span_s;
+  return s;
+}
+
 RunResult run_with(const Scenario& nominal, const sweeps::VariantSpec& spec, double delta, const KindCase& kc) {
   sweeps::Variant v;
   v.case_id = nominal.id;
@@ -93,9 +105,8 @@ RunResult run_with(const Scenario& nominal, const sweeps::VariantSpec& spec, dou
   v.constants = "si";
   v.sample = 0;
   v.deltas = {delta};
-  auto [s, rs] = sweeps::materialize(spec, v, nominal, SIXDOF_TEST_DATA_DIR);
-  if (kc.span_s > 0.0) s.duration_s = kc.span_s;
-  return run_scenario(s, rs, SIXDOF_TEST_DATA_DIR);
+  const auto [s, rs] = sweeps::materialize(spec, v, nominal, SIXDOF_TEST_DATA_DIR);
+  return run_scenario(spanned(s, kc), rs, SIXDOF_TEST_DATA_DIR);
 }
 
 // The name of a vector signal without its component ("eiPosition_ft_X" -> "eiPosition_ft").
@@ -146,72 +157,65 @@ class EveryKind : public ::testing::TestWithParam<KindCase> {};
 
 TEST_P(EveryKind, EveryListedNumberMovesTheRunLinearly) {
   const KindCase& kc = GetParam();
-  {
-    const Scenario& nominal = catalog().find(kc.id);
-    SCOPED_TRACE(std::string(kc.id) + " (" + std::string(kind_name(nominal.kind)) + ")");
-    RunSettings rs;
-    rs.step_s = kc.step_s;
-    rs.step_from_scenario = false;
-    Scenario base = nominal;
-    if (kc.span_s > 0.0) base.duration_s = kc.span_s;
-    const RunResult r0 = run_scenario(base, rs, SIXDOF_TEST_DATA_DIR);
-    ASSERT_TRUE(r0.ok) << r0.status;
-    int accepted = 0;
-    for (const ScenarioParameter& p : nominal.parameters) {
-      if (!p.refused.empty()) continue;
-      ++accepted;
-      const sweeps::VariantSpec spec = one_dispersion(kc.id, p.name);
-      sweeps::validate(spec, catalog(), SIXDOF_TEST_DATA_DIR);  // accepted: validation agrees
-      // A number whose effect over the span is real but small (a time-scale
-      // offset, GM of the Sun over half an hour) is tried again with a larger
-      // delta, up to 1e-2 relative: a real effect grows with it, rounding does not.
-      // The signal that moved most, Euler angles aside (they wrap at +-180 deg)
-      // unless nothing else moved (an attitude that only they record).
-      const auto most_moved = [&](const std::vector<double>& d) {
-        std::size_t any = 0, other = 0;
-        for (std::size_t c = 0; c < d.size(); ++c) {
-          if (d[c] > d[any]) any = c;
-          if (r0.history.names[c].find("eulerAngle") == std::string::npos && d[c] > d[other]) other = c;
-        }
-        return d[other] > 1e-10 ? other : any;
-      };
-      double h = small_delta(nominal, p);
-      RunResult r1, r2;
-      std::vector<double> d1, d2;
-      std::size_t k = 0;
-      for (int attempt = 0; attempt < 3; ++attempt, h *= 30.0) {
-        r1 = run_with(nominal, spec, h, kc);
-        r2 = run_with(nominal, spec, 2.0 * h, kc);
-        ASSERT_TRUE(r1.ok && r2.ok) << p.name << ": " << r1.status << " / " << r2.status;
-        d1 = relative_response(r1.history, r0.history);
-        d2 = relative_response(r2.history, r0.history);
-        k = most_moved(d1);
-        if (d1[k] > 1e-10) break;
+  const Scenario& nominal = catalog().find(kc.id);
+  SCOPED_TRACE(std::string(kc.id) + " (" + std::string(kind_name(nominal.kind)) + ")");
+  const RunResult r0 = run_scenario(spanned(nominal, kc), settings_of(kc), SIXDOF_TEST_DATA_DIR);
+  ASSERT_TRUE(r0.ok) << r0.status;
+  int accepted = 0;
+  for (const ScenarioParameter& p : nominal.parameters) {
+    if (!p.refused.empty()) continue;
+    ++accepted;
+    const sweeps::VariantSpec spec = one_dispersion(kc.id, p.name);
+    sweeps::validate(spec, catalog(), SIXDOF_TEST_DATA_DIR);  // accepted: validation agrees
+    // A number whose effect over the span is real but small (a time-scale
+    // offset, GM of the Sun over half an hour) is tried again with a larger
+    // delta, up to 1e-2 relative: a real effect grows with it, rounding does not.
+    // The signal that moved most, Euler angles aside (they wrap at +-180 deg)
+    // unless nothing else moved (an attitude that only they record).
+    const auto most_moved = [&](const std::vector<double>& d) {
+      std::size_t any = 0, other = 0;
+      for (std::size_t c = 0; c < d.size(); ++c) {
+        if (d[c] > d[any]) any = c;
+        if (r0.history.names[c].find("eulerAngle") == std::string::npos && d[c] > d[other]) other = c;
       }
-      if (d1[k] <= 1e-10) h /= 30.0;  // the delta of the last attempt, for the messages
-      const bool no_effect = std::any_of(std::begin(kNoEffect), std::end(kNoEffect), [&](const NoEffect& n) {
-        return n.id == std::string(kc.id) && n.name == p.name;
-      });
-      if (no_effect) {
-        EXPECT_LT(d1[k], 1e-10) << p.name << " is listed as without effect in " << kc.id << " but moves it";
-        continue;
-      }
-      // Moved: far above rounding (1e-16 relative, amplified by at most ~1e4
-      // over a run) and, where the change is small enough that amplified
-      // rounding could pass for it (below 1e-6), linearly: twice the delta,
-      // twice the change, within 25 % (rounding does not scale). Larger
-      // changes may be nonlinear (the circumnavigation's mode logic of case
-      // 15); event times move a recorded step across a sample: not linear.
-      EXPECT_GT(d1[k], 1e-10) << p.name << " does not move the run (largest change " << d1[k] << " in "
-                              << r0.history.names[k] << ")";
-      const bool a_time = p.key.find("time_s") != std::string::npos || p.key == "start_s" || p.key == "duration_s";
-      if (!a_time && d1[k] < 1e-6) {
-        EXPECT_NEAR(d2[k] / d1[k], 2.0, 0.5) << p.name << ": " << r0.history.names[k] << " moves by " << d1[k]
-                                             << " for delta " << h << " and " << d2[k] << " for " << 2 * h;
-      }
+      return d[other] > 1e-10 ? other : any;
+    };
+    double h = small_delta(nominal, p);
+    RunResult r1, r2;
+    std::vector<double> d1, d2;
+    std::size_t k = 0;
+    for (int attempt = 0; attempt < 3; ++attempt, h *= 30.0) {
+      r1 = run_with(nominal, spec, h, kc);
+      r2 = run_with(nominal, spec, 2.0 * h, kc);
+      ASSERT_TRUE(r1.ok && r2.ok) << p.name << ": " << r1.status << " / " << r2.status;
+      d1 = relative_response(r1.history, r0.history);
+      d2 = relative_response(r2.history, r0.history);
+      k = most_moved(d1);
+      if (d1[k] > 1e-10) break;
     }
-    EXPECT_GT(accepted, 5);
+    if (d1[k] <= 1e-10) h /= 30.0;  // the delta of the last attempt, for the messages
+    const bool no_effect = std::any_of(std::begin(kNoEffect), std::end(kNoEffect), [&](const NoEffect& n) {
+      return n.id == std::string(kc.id) && n.name == p.name;
+    });
+    if (no_effect) {
+      EXPECT_LT(d1[k], 1e-10) << p.name << " is listed as without effect in " << kc.id << " but moves it";
+      continue;
+    }
+    // Moved: far above rounding (1e-16 relative, amplified by at most ~1e4
+    // over a run) and, where the change is small enough that amplified
+    // rounding could pass for it (below 1e-6), linearly: twice the delta,
+    // twice the change, within 25 % (rounding does not scale). Larger
+    // changes may be nonlinear (the circumnavigation's mode logic of case
+    // 15); event times move a recorded step across a sample: not linear.
+    EXPECT_GT(d1[k], 1e-10) << p.name << " does not move the run (largest change " << d1[k] << " in "
+                            << r0.history.names[k] << ")";
+    const bool a_time = p.key.find("time_s") != std::string::npos || p.key == "start_s" || p.key == "duration_s";
+    if (!a_time && d1[k] < 1e-6) {
+      EXPECT_NEAR(d2[k] / d1[k], 2.0, 0.5) << p.name << ": " << r0.history.names[k] << " moves by " << d1[k]
+                                           << " for delta " << h << " and " << d2[k] << " for " << 2 * h;
+    }
   }
+  EXPECT_GT(accepted, 5);
 }
 
 // ---------------------------------------------------------------------------
@@ -363,15 +367,9 @@ TEST_P(DirectEdit, SampleEqualsTheValueWrittenIntoTheCase) {
     direct = reference::load_scenario(file);
     fs::remove_all(dir);
   }
-  RunSettings rs;
-  rs.step_s = kc.step_s;
-  rs.step_from_scenario = false;
-  if (kc.span_s > 0.0) direct.duration_s = kc.span_s;
-  const RunResult set_directly = run_scenario(direct, rs, SIXDOF_TEST_DATA_DIR);
+  const RunResult set_directly = run_scenario(spanned(direct, kc), settings_of(kc), SIXDOF_TEST_DATA_DIR);
   ASSERT_TRUE(set_directly.ok) << set_directly.status;
-  Scenario base = nominal;
-  if (kc.span_s > 0.0) base.duration_s = kc.span_s;
-  const RunResult nominal_run = run_scenario(base, rs, SIXDOF_TEST_DATA_DIR);
+  const RunResult nominal_run = run_scenario(spanned(nominal, kc), settings_of(kc), SIXDOF_TEST_DATA_DIR);
 
   ASSERT_EQ(sample.history.names, set_directly.history.names);
   ASSERT_EQ(sample.history.rows(), set_directly.history.rows());
@@ -422,16 +420,12 @@ constexpr RunAxis kAxes[] = {RunAxis::Integrator,       RunAxis::Atmosphere,    
 TEST_P(EveryKind, EveryAxisChangesTheRunExactlyWhenTheKindHonoursIt) {
   const KindCase& kc = GetParam();
   const Scenario& nominal = catalog().find(kc.id);
-  RunSettings rs;
-  rs.step_s = kc.step_s;
-  rs.step_from_scenario = false;
-  Scenario base = nominal;
-  if (kc.span_s > 0.0) base.duration_s = kc.span_s;
-  const RunResult r0 = run_scenario(base, rs, SIXDOF_TEST_DATA_DIR);
+  const RunSettings rs = settings_of(kc);
+  const RunResult r0 = run_scenario(spanned(nominal, kc), rs, SIXDOF_TEST_DATA_DIR);
   ASSERT_TRUE(r0.ok) << r0.status;
   for (RunAxis axis : kAxes) {
     RunSettings changed = rs;
-    Scenario s = base;
+    Scenario s = spanned(nominal, kc);
     set_non_default(axis, changed, s);
     const RunResult r1 = run_scenario(s, changed, SIXDOF_TEST_DATA_DIR);
     ASSERT_TRUE(r1.ok) << run_axis_name(axis) << ": " << r1.status;

@@ -186,7 +186,7 @@ void edit_number(toml::table& root, const ScenarioParameter& p, double delta, co
     if (a->size() != 3) throw ScenarioError(file.string() + ": " + p.table + "." + p.key + " is not a 3-vector");
     a->replace(a->cbegin() + p.component, value);
   }
-  if (!p.inserted_with_key.empty() && !p.present) table->insert_or_assign(p.inserted_with_key, p.inserted_with_value);
+  if (!p.present && !p.inserted_with_key.empty()) table->insert_or_assign(p.inserted_with_key, p.inserted_with_value);
 }
 
 }  // namespace
@@ -210,26 +210,20 @@ Scenario load_scenario(const std::filesystem::path& file) {
 }
 
 Scenario load_scenario_with(const Scenario& nominal, const std::vector<ParameterEdit>& edits) {
-  toml::table root = parse_scenario_text(nominal.file, nominal.source_text);
+  // Each number once, from its nominal, with the sum of its deltas (a spec may name it twice).
+  std::vector<std::pair<const ScenarioParameter*, double>> changes;
   for (const ParameterEdit& e : edits) {
     const ScenarioParameter* p = find_parameter(nominal, e.name);
     if (!p) throw ScenarioError(nominal.file.string() + ": no number '" + e.name + "' in case " + nominal.id);
     if (!p->refused.empty())
       throw ScenarioError(nominal.file.string() + ": '" + e.name + "' of case " + nominal.id + " cannot be changed: " +
                           p->refused);
-    // Every component of a vector from its nominal: edit the components in place, one at a time.
-    ScenarioParameter current = *p;
-    if (const toml::node* n = current.table.empty() ? root.get(current.key) : root.at_path(current.table + "." + current.key).node()) {
-      if (current.component >= 0 && n->is_array() && n->as_array()->size() == 3) {
-        const toml::node& el = *n->as_array()->get(static_cast<std::size_t>(current.component));
-        current.nominal = el.is_integer() ? static_cast<double>(el.as_integer()->get()) : el.value_or(current.nominal);
-      } else if (current.component < 0) {
-        current.nominal = n->is_integer() ? static_cast<double>(n->as_integer()->get()) : n->value_or(current.nominal);
-      }
-      current.present = true;
-    }
-    edit_number(root, current, e.delta, nominal.file);
+    const auto it = std::find_if(changes.begin(), changes.end(), [&](const auto& c) { return c.first == p; });
+    if (it != changes.end()) it->second += e.delta;
+    else changes.emplace_back(p, e.delta);
   }
+  toml::table root = parse_scenario_text(nominal.file, nominal.source_text);
+  for (const auto& [p, delta] : changes) edit_number(root, *p, delta, nominal.file);
   Scenario s;
   s.file = nominal.file;
   s.source_text = nominal.source_text;

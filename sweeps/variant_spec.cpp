@@ -158,7 +158,18 @@ void validate(const VariantSpec& spec, const reference::Catalog& catalog, const 
   for (double v : {ec.rtol, ec.atol, ec.min_step_s, ec.max_step_s})
     if (!(v > 0.0 && std::isfinite(v))) throw SpecError("error_control values must be positive and finite");
   if (!(ec.max_step_s > ec.min_step_s)) throw SpecError("error_control.max_step_s must exceed min_step_s");
-  for (const std::string& a : spec.atmospheres) parse_atmosphere_form(a);
+  // What the grid varies away from the defaults, for the per-case check of the axes below.
+  bool atmosphere_varied = false, upper_atmosphere_varied = false;
+  for (const std::string& a : spec.atmospheres) {
+    const Atmosphere parsed = parse_atmosphere_form(a);
+    upper_atmosphere_varied = upper_atmosphere_varied || parsed.above_86km() != Above86km::Standard;
+    atmosphere_varied = atmosphere_varied || parsed.form() != Atmosphere::Form::Equations ||
+                        parsed.sea_level() != SeaLevelSet::Standard;
+  }
+  const bool gravity_direction_varied = std::any_of(spec.gravity_directions.begin(), spec.gravity_directions.end(),
+                                                    [](const std::string& g) { return g != "full"; });
+  const bool constants_varied =
+      std::any_of(spec.constants.begin(), spec.constants.end(), [](const std::string& c) { return c != "si"; });
   for (const std::string& g : spec.gravity_directions) parse_gravity_direction(g);
   for (const std::string& c : spec.constants) parse_constants_set(c);
   for (int lag : spec.recording_lag_frames)
@@ -168,19 +179,10 @@ void validate(const VariantSpec& spec, const reference::Catalog& catalog, const 
   // Every axis and every dispersion means something for every case it reaches.
   for (const std::string& id : spec.cases) {
     const Scenario& s = catalog.find(id);
-    bool atmosphere = false, upper = false;
-    for (const std::string& a : spec.atmospheres) {
-      const Atmosphere parsed = parse_atmosphere_form(a);
-      upper = upper || parsed.above_86km() != Above86km::Standard;
-      atmosphere = atmosphere || parsed.form() != Atmosphere::Form::Equations || parsed.sea_level() != SeaLevelSet::Standard;
-    }
-    check_axis(s, RunAxis::Atmosphere, atmosphere);
-    check_axis(s, RunAxis::UpperAtmosphere, upper);
-    check_axis(s, RunAxis::GravityDirection,
-               std::any_of(spec.gravity_directions.begin(), spec.gravity_directions.end(),
-                           [](const std::string& g) { return g != "full"; }));
-    check_axis(s, RunAxis::Constants, std::any_of(spec.constants.begin(), spec.constants.end(),
-                                                  [](const std::string& c) { return c != "si"; }));
+    check_axis(s, RunAxis::Atmosphere, atmosphere_varied);
+    check_axis(s, RunAxis::UpperAtmosphere, upper_atmosphere_varied);
+    check_axis(s, RunAxis::GravityDirection, gravity_direction_varied);
+    check_axis(s, RunAxis::Constants, constants_varied);
     for (const Dispersion& d : spec.dispersions) {
       if (const auto c = model_constant_of(d.parameter)) {
         std::string why = model_constant_refusal(s, *c);

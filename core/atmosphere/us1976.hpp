@@ -143,7 +143,6 @@ class Atmosphere {
   Form form() const { return form_; }
   Above86km above_86km() const { return above_; }
   SeaLevelSet sea_level() const { return sea_level_; }
-  const AtmospherePerturbation& perturbation() const { return perturbation_; }
   // The hydrostatic layers' bases and constants this model uses up to 86 km.
   const us1976::LayerBases& layer_bases() const { return bases_; }
   std::string description() const;

@@ -13,29 +13,30 @@ namespace sixdof {
 
 enum class IntegratorKind { Euler, Rk2Heun, Rk3, Rk4, AdamsBashforthMoulton4, DormandPrince54, Fehlberg78 };
 
-// The integrators in one table: the CLI help, the spec reader, the run
-// loop's dispatch, the control-law timing and the lane eligibility read it.
+// The integrators in one table: the CLI help, the name parser (options and
+// specs), the control-law timing, explain and the lane eligibility read it.
+// (The run loop dispatches on the kind, run_loop.hpp: ABM4, the multistep
+// one, is restarted there at every event.)
 struct IntegratorInfo {
   IntegratorKind kind;
   const char* name;    // in options and specs
   const char* words;   // for help texts
   int order;
   bool adaptive;       // error-controlled step (ErrorControl); the step given is the first one
-  bool multistep;      // a derivative history (restarted at every event, run_loop.hpp)
   // Fixed-step, single-step: inputs sampled at a step's start (a control law
   // sampled per frame) may be held through its stages.
   bool holds_sampled_inputs;
   bool lanes;          // the lane kernels (core/lanes/) step it
 };
 inline constexpr IntegratorInfo kIntegrators[] = {
-    {IntegratorKind::Euler, "euler", "forward Euler", 1, false, false, true, true},
-    {IntegratorKind::Rk2Heun, "rk2", "Heun RK2", 2, false, false, true, true},
-    {IntegratorKind::Rk3, "rk3", "Kutta RK3", 3, false, false, true, true},
-    {IntegratorKind::Rk4, "rk4", "classical RK4", 4, false, false, true, true},
-    {IntegratorKind::AdamsBashforthMoulton4, "abm4", "Adams-Bashforth-Moulton 4 (PECE, RK4 start)", 4, false, true,
+    {IntegratorKind::Euler, "euler", "forward Euler", 1, false, true, true},
+    {IntegratorKind::Rk2Heun, "rk2", "Heun RK2", 2, false, true, true},
+    {IntegratorKind::Rk3, "rk3", "Kutta RK3", 3, false, true, true},
+    {IntegratorKind::Rk4, "rk4", "classical RK4", 4, false, true, true},
+    {IntegratorKind::AdamsBashforthMoulton4, "abm4", "Adams-Bashforth-Moulton 4 (PECE, RK4 start; multistep)", 4, false,
      false, true},
-    {IntegratorKind::DormandPrince54, "dp54", "Dormand-Prince 5(4), adaptive", 5, true, false, false, false},
-    {IntegratorKind::Fehlberg78, "rkf78", "Fehlberg 7(8), adaptive", 7, true, false, false, false},
+    {IntegratorKind::DormandPrince54, "dp54", "Dormand-Prince 5(4), adaptive", 5, true, false, false},
+    {IntegratorKind::Fehlberg78, "rkf78", "Fehlberg 7(8), adaptive", 7, true, false, false},
 };
 const IntegratorInfo& integrator_info(IntegratorKind kind);
 // One of the names of kIntegrators; std::invalid_argument listing them otherwise.

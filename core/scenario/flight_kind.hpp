@@ -2,8 +2,8 @@
 // holds exactly one of them. Each kind says, in one place
 // (core/scenario/flight_kind.cpp), which DAVE-ML models it loads, how it runs,
 // how it builds its initial-state report, which run-setting axes it honours
-// and whether it runs in lane packs. Code that needs the kind visits it
-// (visit_kind); nothing else asks "which kind is this?".
+// and whether it runs in lane packs. Code that needs the kind calls these
+// (each a std::visit over Scenario::kind); nothing else asks "which kind is this?".
 #pragma once
 #include <filesystem>
 #include <memory>

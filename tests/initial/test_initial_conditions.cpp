@@ -512,14 +512,20 @@ TEST(IcCommand, PrintsTableTomlAndValidJson) {
   EXPECT_NE(json.output.find("\"gast_deg\""), std::string::npos);
 }
 
+namespace {
+// dir/mc.toml: 4 samples of atmos-09 dispersing its east velocity and `more`.
+void write_mc_spec(const fs::path& dir, const std::string& more) {
+  std::ofstream(dir / "mc.toml") << "name = \"ic-test\"\ncases = [\"atmos-09\"]\n[monte_carlo]\nsamples = 4\nseed = 7\n"
+                                    "[[monte_carlo.dispersion]]\nparameter = \"initial.velocity_ned_ft_s.E\"\n"
+                                    "distribution = \"normal\"\nsigma = 10.0\n"
+                                 << more;
+}
+}  // namespace
+
 TEST(IcCommand, MonteCarloSampleStartsTheSameRunAsTheBatch) {
   const fs::path dir = scratch("mc");
-  {
-    std::ofstream spec(dir / "mc.toml");
-    spec << "name = \"ic-test\"\ncases = [\"atmos-09\"]\n[monte_carlo]\nsamples = 4\nseed = 7\n"
-            "[[monte_carlo.dispersion]]\nparameter = \"initial.velocity_ned_ft_s.E\"\ndistribution = \"normal\"\nsigma = 10.0\n"
-            "[[monte_carlo.dispersion]]\nparameter = \"initial.euler_deg.yaw\"\ndistribution = \"uniform\"\nlow = -2.0\nhigh = 2.0\n";
-  }
+  write_mc_spec(dir, "[[monte_carlo.dispersion]]\nparameter = \"initial.euler_deg.yaw\"\ndistribution = \"uniform\"\n"
+                     "low = -2.0\nhigh = 2.0\n");
   const std::string d = dir.string();
   Outcome o = run_cli("ic atmos-09 --spec " + d + "/mc.toml --sample 3 --format toml -o " + d + "/s3.ic.toml " + kDataOpt);
   ASSERT_EQ(o.exit_code, 0) << o.output;
@@ -560,12 +566,7 @@ TEST(IcCommand, RefusesAFileThatCannotReplayTheSample) {
   // in an initial-state file: `run --ic` would not reproduce the sample, so
   // no file is written, and the message says how to replay it instead.
   const fs::path dir = scratch("mc-model");
-  {
-    std::ofstream spec(dir / "mc.toml");
-    spec << "name = \"ic-test\"\ncases = [\"atmos-09\"]\n[monte_carlo]\nsamples = 4\nseed = 7\n"
-            "[[monte_carlo.dispersion]]\nparameter = \"initial.velocity_ned_ft_s.E\"\ndistribution = \"normal\"\nsigma = 10.0\n"
-            "[[monte_carlo.dispersion]]\nparameter = \"aero.CD\"\ndistribution = \"normal\"\nsigma = 0.01\n";
-  }
+  write_mc_spec(dir, "[[monte_carlo.dispersion]]\nparameter = \"aero.CD\"\ndistribution = \"normal\"\nsigma = 0.01\n");
   const std::string d = dir.string();
   const Outcome o = run_cli("ic atmos-09 --spec " + d + "/mc.toml --sample 2 --format toml -o " + d + "/s2.ic.toml " + kDataOpt);
   EXPECT_EQ(o.exit_code, 2) << o.output;

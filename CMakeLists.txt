@@ -13,12 +13,14 @@ option(SIXDOF_BUILD_TESTS "Build the GoogleTest suite" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
-find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(HDF5 REQUIRED COMPONENTS C HL)  # HL: dimension scales in the batch store
 find_package(CLI11 REQUIRED)
 find_package(pugixml REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 pkg_check_modules(ERFA REQUIRED IMPORTED_TARGET erfa)
+# The batch store compresses its chunks with libdeflate (batch/chunk_codec.hpp).
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 # Optional: MPI (OpenMPI) to share batches across ranks (docs/batch.md, "Running under MPI").
 option(SIXDOF_WITH_MPI "Build the MPI batch engine when an MPI library is found" ON)
 if(SIXDOF_WITH_MPI)

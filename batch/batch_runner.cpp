@@ -11,16 +11,21 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <cstring>
 #include <map>
+#include <set>
 #include <memory>
 #include <sstream>
 #include <thread>
 
 #include "batch/batch_store.hpp"
+#include "batch/fault_points.hpp"
 #include "batch/lane_packs.hpp"
 #include "batch/progress.hpp"
 #include "batch/shards.hpp"
+#include "batch/store_lock.hpp"
 #include "core/scenario/run.hpp"
+#include "outputs/nesc_csv_writer.hpp"
 #include "reference/catalog.hpp"
 #include "reference/comparison.hpp"
 #include "reference/nesc_csv.hpp"
@@ -60,22 +65,13 @@ std::string host_name() {
   return gethostname(buf, sizeof buf - 1) == 0 ? buf : "?";
 }
 
-// Writes text to file through "<file>.tmp" and a rename.
+// The summaries go through the same atomic protocol as every output
+// (outputs/nesc_csv_writer.hpp): "<file>.tmp", fsync, rename; a full disk
+// is one error naming the file and the OS reason.
 void write_text_atomically(const fs::path& file, const std::string& text) {
-  const fs::path tmp = file.string() + ".tmp";
-  {
-    std::ofstream o(tmp, std::ios::binary);
-    o << text;
-    o.flush();
-    if (!o) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw StoreError(file.string() + ": cannot write (disk full or unwritable directory?)");
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, file, ec);
-  if (ec) throw StoreError(file.string() + ": cannot rename into place: " + ec.message());
+  sixdof::detail::write_atomically(file, "summary", [&](int fd, const std::string& description) {
+    sixdof::detail::write_all_to_fd(fd, text.data(), text.size(), "summary", description);
+  });
 }
 
 std::string grid_key(const VariantRow& r) {
@@ -115,11 +111,89 @@ double percentile(std::vector<double>& sorted, double p) {
   return sorted[lo] + (h - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
 }
 
+// The store's directory must exist and be writable before any variant runs.
+void check_store_path(const fs::path& store_file) {
+  const fs::path dir = store_file.parent_path().empty() ? fs::path(".") : store_file.parent_path();
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec))
+    throw StoreError(store_file.string() + ": the directory " + dir.string() + " does not exist");
+  if (::access(dir.c_str(), W_OK | X_OK) != 0)
+    throw StoreError(store_file.string() + ": cannot write in " + dir.string() + ": " + std::strerror(errno));
+  if (fs::exists(store_file, ec) && fs::is_directory(store_file, ec))
+    throw StoreError(store_file.string() + ": is a directory");
+}
+
+// A batch never silently replaces a file it did not make for this spec.
+void refuse_overwrite(const fs::path& store_file, const sweeps::VariantSpec& spec) {
+  std::optional<StoreReader> existing;
+  try {
+    existing.emplace(store_file);
+  } catch (const StoreError& e) {
+    throw StoreError(store_file.string() + ": exists and is not a store this sixdof can continue (" + e.what() +
+                     "); --force replaces it");
+  }
+  if (existing->spec_toml() != spec.source_text)
+    throw StoreError(store_file.string() + ": holds the results of another spec; --force replaces it");
+  if (!existing->complete()) {
+    std::size_t done = 0;
+    const auto vs = existing->variants();
+    for (const StoredVariant& v : vs) done += v.status != VariantStatus::Pending;
+    throw StoreError(store_file.string() + ": holds an unfinished run of this spec (" + std::to_string(done) + " of " +
+                     std::to_string(vs.size()) + " variants stored); --resume finishes it, --force starts over");
+  }
+}
+
+bool missing_or_older(const fs::path& file, const fs::path& than) {
+  std::error_code ec;
+  const auto t = fs::last_write_time(file, ec);
+  return ec || t < fs::last_write_time(than);
+}
+
+// The layout (signal names, record grid) of each case comes from running a
+// variant of it: the first of each grid point until one records (a grid
+// point may fail before its first record, e.g. a step that does not divide
+// the record interval). Those runs are results like any other.
+std::vector<CaseLayout> probe_layouts(const sweeps::VariantSpec& spec, const std::vector<sweeps::Variant>& variants,
+                                      const reference::Catalog& catalog, const fs::path& data_dir, bool lanes_on,
+                                      std::map<std::size_t, RunResult>& probes) {
+  std::vector<CaseLayout> layouts;
+  for (const std::string& id : spec.cases) {
+    std::set<std::string> grid_points_tried;
+    std::optional<CaseLayout> layout;
+    for (const sweeps::Variant& v : variants) {
+      if (v.case_id != id || !grid_points_tried.insert(grid_key(row_of(v))).second) continue;
+      Finished f = run_one(spec, v, catalog, data_dir, lanes_on);
+      const bool recorded = !f.result.history.names.empty();
+      if (recorded) layout = CaseLayout{id, f.result.history.names, f.result.history.units, {}};
+      probes.emplace(v.index, std::move(f.result));
+      if (recorded) break;
+    }
+    if (grid_points_tried.empty()) continue;  // no variant of this case (--sample of another)
+    // A case whose models cannot even be loaded records no signals: its
+    // variants are stored with their status and message only, and the
+    // other cases of the batch still run.
+    if (!layout) layout = CaseLayout{id, {}, {}, {}};
+    const Scenario& s = catalog.find(id);
+    const long n = std::lround(s.duration_s / s.record_interval_s);
+    for (long k = 0; k <= n; ++k) layout->time_s.push_back(static_cast<double>(k) * s.record_interval_s);
+    layouts.push_back(std::move(*layout));
+  }
+  return layouts;
+}
+
+// A chunk's results, compressed, on their way to the writer.
+struct EncodedChunk {
+  std::size_t position = 0;
+  std::vector<unsigned char> bytes;
+  std::size_t variants = 0, failed = 0;
+};
+
 }  // namespace
 
 BatchReport run_batch(const sweeps::VariantSpec& spec, const reference::Catalog& catalog, const fs::path& data_dir,
                       const fs::path& store_file, const BatchOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
+  const auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   // Lanes: packs of options.lanes, and the eligible variants that run alone
   // through the same kernels (lane_packs.hpp); off with --no-lanes (lanes 1)
   // and with stop_outside_tables (the packs have no per-lane excursion slot).
@@ -140,120 +214,137 @@ BatchReport run_batch(const sweeps::VariantSpec& spec, const reference::Catalog&
   const int threads = options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
 
+  check_store_path(store_file);
+  const StoreLock lock(store_file);  // before anything reads or writes the store
+  BatchReport report;
+  report.variants = variants.size();
+  report.store = store_file;
+  const fs::path stem = store_file.parent_path() / store_file.stem();
+  report.summary_csv = stem.string() + ".summary.csv";
+  if (spec.samples > 0) report.stats_csv = stem.string() + ".stats.csv";
+  Progress progress(variants.size(), 0, options.quiet);
+  auto write_summaries = [&](const StoreReader& reader) {
+    const std::string summary = variant_summary_csv(reader, data_dir, catalog, &progress);
+    const std::string stats = spec.samples > 0 ? monte_carlo_statistics_csv(reader, &progress) : std::string();
+    return std::pair{summary, stats};
+  };
+  auto save_summaries = [&](const std::pair<std::string, std::string>& texts) {
+    fault_point("summaries");
+    write_text_atomically(report.summary_csv, texts.first);
+    if (!report.stats_csv.empty()) write_text_atomically(report.stats_csv, texts.second);
+  };
+
   std::optional<BatchStore> store;
-  std::vector<VariantStatus> status(variants.size(), VariantStatus::Pending);
-  std::vector<Finished> probes;
+  std::map<std::size_t, RunResult> probes;
+  if (options.resume && fs::exists(store_file) && BatchStore::is_complete(store_file)) {
+    // Finished: only the summaries may be missing (a kill or a full disk
+    // after the store was renamed into place). Regenerated when missing or
+    // older than the store; either way they are then checked to be there.
+    const StoreReader reader(store_file);
+    if (reader.spec_toml() != spec.source_text)
+      throw StoreError(store_file.string() + ": the store was made from a different spec; --resume needs the same spec file");
+    if (missing_or_older(report.summary_csv, store_file) ||
+        (!report.stats_csv.empty() && missing_or_older(report.stats_csv, store_file)))
+      save_summaries(write_summaries(reader));
+    for (const StoredVariant& v : reader.variants()) {
+      report.ok += v.status == VariantStatus::Ok;
+      report.failed += v.status == VariantStatus::Failed;
+    }
+    report.wall_s = seconds();
+    return report;
+  }
   if (options.resume && fs::exists(store_file)) {
-    if (BatchStore::is_complete(store_file)) throw StoreError(store_file.string() + ": already complete; nothing to resume");
     store.emplace(BatchStore::open_for_resume(store_file, spec.source_text));
     absorb_shards(*store, store_file);  // what the ranks of an interrupted MPI run finished
-    status = store->statuses();
-    if (status.size() != variants.size()) throw StoreError(store_file.string() + ": variant count differs from the spec");
+    if (store->statuses().size() != variants.size())
+      throw StoreError(store_file.string() + ": variant count differs from the spec");
   } else {
-    // The layout (signal names, record grid) of each case comes from running
-    // its first variant; that run is a result like any other.
-    std::vector<CaseLayout> layouts;
-    for (const std::string& id : spec.cases) {
-      const auto first = std::find_if(variants.begin(), variants.end(),
-                                      [&](const sweeps::Variant& v) { return v.case_id == id; });
-      if (first == variants.end()) continue;
-      Finished f = run_one(spec, *first, catalog, data_dir, lanes_on);
-      const Scenario& s = catalog.find(id);
-      // A case whose models cannot even be loaded records no signals: its
-      // variants are stored with their status and message only, and the
-      // other cases of the batch still run.
-      CaseLayout layout{id, f.result.history.names, f.result.history.units, {}};
-      const long n = std::lround(s.duration_s / s.record_interval_s);
-      for (long k = 0; k <= n; ++k) layout.time_s.push_back(static_cast<double>(k) * s.record_interval_s);
-      layouts.push_back(std::move(layout));
-      probes.push_back(std::move(f));
-    }
+    if (fs::exists(store_file) && !options.force) refuse_overwrite(store_file, spec);
+    const std::vector<CaseLayout> layouts = probe_layouts(spec, variants, catalog, data_dir, lanes_on, probes);
     StoreHeader header{options.sixdof_version, options.git_revision, spec.name, spec.source_text, spec.seed, {}};
     for (const sweeps::Dispersion& d : spec.dispersions) header.dispersion_parameters.push_back(d.parameter);
     std::vector<VariantRow> rows;
     for (const sweeps::Variant& v : variants) rows.push_back(row_of(v));
     remove_shards(store_file);
     store.emplace(BatchStore::create(store_file, header, rows, layouts));
-    for (Finished& f : probes) {
-      store->write_data(f.index, f.result.history);
-      store->flush();
-      status[f.index] = f.result.ok ? VariantStatus::Ok : VariantStatus::Failed;
-      store->write_status(f.index, status[f.index], f.result.status);
-    }
-    store->flush();
   }
 
-  std::vector<std::size_t> pending;
+  const std::vector<std::size_t> pending = store->pending_chunks();
   std::size_t done = 0, failed = 0;
-  for (std::size_t i = 0; i < status.size(); ++i) {
-    if (status[i] == VariantStatus::Pending) pending.push_back(i);
-    else ++done;
-    failed += status[i] == VariantStatus::Failed;
+  for (VariantStatus s : store->statuses()) {
+    done += s != VariantStatus::Pending;
+    failed += s == VariantStatus::Failed;
   }
-  Progress progress(variants.size(), done, options.quiet);
+  const std::size_t done_before = done;
+  progress.start(variants.size(), done);
 
-  // One writer: statuses become durable only after their data has been flushed.
-  tbb::concurrent_bounded_queue<std::shared_ptr<Finished>> queue;
-  queue.set_capacity(4 * threads + 8);
+  // One writer appends the chunks to the journal; the workers compress them.
+  tbb::concurrent_bounded_queue<std::shared_ptr<EncodedChunk>> queue;
+  queue.set_capacity(2 * threads + 2);
   std::exception_ptr writer_error;
   std::atomic<bool> writer_failed{false};
   std::thread writer([&] {
-    std::vector<std::shared_ptr<Finished>> unflushed;
-    auto last_flush = std::chrono::steady_clock::now();
-    auto commit = [&] {
-      store->flush();
-      for (const auto& f : unflushed) {
-        const VariantStatus s = f->result.ok ? VariantStatus::Ok : VariantStatus::Failed;
-        store->write_status(f->index, s, f->result.status);
-        ++done;
-        failed += s == VariantStatus::Failed;
-      }
-      store->flush();
-      unflushed.clear();
-      last_flush = std::chrono::steady_clock::now();
-      progress.stored(done, failed);
-    };
     try {
       for (;;) {
-        std::shared_ptr<Finished> f;
-        queue.pop(f);
-        if (!f) break;
-        store->write_data(f->index, f->result.history);
-        unflushed.push_back(std::move(f));
-        const double since = std::chrono::duration<double>(std::chrono::steady_clock::now() - last_flush).count();
-        if (unflushed.size() >= 256 || since >= 0.5) commit();
+        std::shared_ptr<EncodedChunk> e;
+        queue.pop(e);
+        if (!e) break;
+        store->commit_chunk(e->position, e->bytes);
+        fault_point("chunk-stored");
+        done += e->variants;
+        failed += e->failed;
+        progress.stored(done, failed);
       }
-      commit();
     } catch (...) {
       writer_error = std::current_exception();
       writer_failed = true;
       // Drain so that producers never block on a full queue.
-      std::shared_ptr<Finished> f;
-      do queue.pop(f); while (f);
+      std::shared_ptr<EncodedChunk> e;
+      do queue.pop(e); while (e);
     }
   });
 
-  // Eligible variants run in lane packs (lane_packs.hpp), the rest alone.
+  // A chunk's variants: eligible ones in lane packs (lane_packs.hpp), the rest alone.
   std::atomic<std::size_t> in_lane_packs{0};
-  auto run_unit = [&](const std::vector<std::size_t>& unit) {
+  const int lanes = lanes_on ? options.lanes : 0;
+  auto run_chunk = [&](std::size_t position) {
     if (writer_failed) return;
-    std::optional<std::vector<RunResult>> pack;
-    if (unit.size() > 1) pack = run_lane_pack(spec, variants, unit, catalog, data_dir);
-    if (pack) in_lane_packs += unit.size();
-    for (std::size_t j = 0; j < unit.size(); ++j) {
-      const sweeps::Variant& v = variants[unit[j]];
-      auto f = std::make_shared<Finished>(pack ? Finished{v.index, std::move((*pack)[j])}
-                                               : run_one(spec, v, catalog, data_dir, lanes_on));
-      queue.push(std::move(f));
+    const StoreChunk& chunk = store->chunks()[position];
+    std::vector<RunResult> results(chunk.variants.size());
+    std::map<std::size_t, std::size_t> slot;
+    for (std::size_t j = 0; j < chunk.variants.size(); ++j) slot[chunk.variants[j]] = j;
+    const std::vector<std::vector<std::size_t>> units = plan_work_units(variants, chunk.variants, catalog, lanes);
+    tbb::parallel_for(std::size_t{0}, units.size(), [&](std::size_t u) {
+      const std::vector<std::size_t>& unit = units[u];
+      // A layout probe is reused where its variant runs alone anyway; in a
+      // pack it runs again (the same bits: lane_packs.hpp), so that it
+      // does not leave its pack a lane short.
+      if (auto p = probes.find(unit.front()); unit.size() == 1 && p != probes.end()) {
+        results[slot.at(unit.front())] = std::move(p->second);
+        return;
+      }
+      std::optional<std::vector<RunResult>> pack;
+      if (unit.size() > 1) pack = run_lane_pack(spec, variants, unit, catalog, data_dir);
+      if (pack) in_lane_packs += unit.size();
+      for (std::size_t k = 0; k < unit.size(); ++k)
+        results[slot.at(unit[k])] = pack ? std::move((*pack)[k])
+                                         : run_one(spec, variants[unit[k]], catalog, data_dir, lanes_on).result;
+    });
+    auto e = std::make_shared<EncodedChunk>();
+    e->position = position;
+    e->variants = results.size();
+    std::vector<VariantOutcome> outcomes;
+    for (const RunResult& r : results) {
+      outcomes.push_back({&r.history, r.ok ? VariantStatus::Ok : VariantStatus::Failed, r.status});
+      e->failed += !r.ok;
     }
+    e->bytes = store->encode_chunk(position, outcomes);
+    queue.push(std::move(e));
   };
   if (options.partition) {
-    // Under MPI the dispenser hands out single variants (batch/mpi_batch.hpp):
-    // they run on the scalar path.
-    options.partition->run(*store, pending, [&](std::size_t i) { run_unit({i}); });
+    options.partition->run(*store, pending, run_chunk);
   } else {
-    const std::vector<std::vector<std::size_t>> units = plan_work_units(variants, pending, catalog, lanes_on ? options.lanes : 0);
-    tbb::parallel_for(std::size_t{0}, units.size(), [&](std::size_t k) { run_unit(units[k]); });
+    tbb::parallel_for(std::size_t{0}, pending.size(), [&](std::size_t k) { run_chunk(pending[k]); });
   }
   queue.push(nullptr);
   writer.join();
@@ -261,78 +352,71 @@ BatchReport run_batch(const sweeps::VariantSpec& spec, const reference::Catalog&
   progress.finish();
   if (options.partition && !options.partition->finish(store, done, failed)) return {};
 
-  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::ostringstream wall;
-  wall << wall_s;
-  store->finalize({{"threads", std::to_string(threads)}, {"wall_time_s", wall.str()}, {"host", host_name()},
-                   {"variants_run_this_time", std::to_string(pending.size() + probes.size())}});
-
-  BatchReport report;
-  report.variants = variants.size();
-  report.ran = pending.size() + probes.size();
+  // Summaries and statistics are read through the journal before the store
+  // is assembled, so that the wall time stored in it covers them.
+  const auto summaries = write_summaries(StoreReader(store_file));
+  report.ran = done - done_before;
   report.failed = failed;
   report.in_lane_packs = in_lane_packs;
   report.ok = done - failed;
-  report.wall_s = wall_s;
-  report.store = store_file;
-  const fs::path stem = store_file.parent_path() / store_file.stem();
-  report.summary_csv = stem.string() + ".summary.csv";
-  write_variant_summary(store_file, data_dir, catalog, report.summary_csv);
-  if (spec.samples > 0) {
-    report.stats_csv = stem.string() + ".stats.csv";
-    write_monte_carlo_statistics(store_file, report.stats_csv);
-  }
+  store->finalize({threads, seconds(), host_name(), report.ran},
+                  [&](std::size_t k, std::size_t n) { progress.phase("assembling the store: chunk", k, n); });
+  save_summaries(summaries);
+  report.wall_s = seconds();
   return report;
 }
 
-void write_variant_summary(const fs::path& store, const fs::path& data_dir, const reference::Catalog& catalog,
-                           const fs::path& csv) {
-  const std::vector<StoredVariant> variants = read_variants(store);
-  const std::vector<std::string> params = read_dispersion_parameters(store);
+std::string variant_summary_csv(const StoreReader& store, const fs::path& data_dir, const reference::Catalog& catalog,
+                                Progress* progress) {
+  const std::vector<StoredVariant> variants = store.variants();
+  const std::vector<std::string> params = store.dispersion_parameters();
   // Final-state columns, when the case records them (NESC names).
   static const char* kFinal[] = {"altitudeMsl_ft", "latitude_deg", "longitude_deg", "feVelocity_ft_s_X",
                                  "feVelocity_ft_s_Y", "feVelocity_ft_s_Z", "eulerAngle_deg_Roll",
                                  "eulerAngle_deg_Pitch", "eulerAngle_deg_Yaw"};
   std::vector<std::string> lines(variants.size());
-  for (const std::string& id : read_case_ids(store)) {
-    const CaseData d = read_case_data(store, id);
+  const std::vector<std::string> ids = store.case_ids();
+  for (std::size_t c = 0; c < ids.size(); ++c) {
+    const std::string& id = ids[c];
+    if (progress) progress->phase("summary: case", c, ids.size());
+    const CaseRows rows = store.case_rows(id);
+    const std::size_t T = rows.layout.time_s.size();
+    // The final record of each final-state signal, for every row at once.
+    std::vector<std::vector<double>> finals(std::size(kFinal));
+    tbb::parallel_for(std::size_t{0}, std::size(kFinal), [&](std::size_t k) {
+      const auto& names = rows.layout.signals;
+      if (T > 0 && std::find(names.begin(), names.end(), kFinal[k]) != names.end())
+        finals[k] = store.column(id, {kFinal[k]}, T - 1).front();
+    });
     const Scenario& s = catalog.find(id);
     std::vector<std::pair<std::string, TimeHistory>> sims;
     if (s.nesc_folder) sims = reference::load_reference_sims(data_dir, *s.nesc_folder);
-    const std::size_t T = d.layout.time_s.size();
-    tbb::parallel_for(std::size_t{0}, d.variant_of_row.size(), [&](std::size_t row) {
-      const auto vi = static_cast<std::size_t>(d.variant_of_row[row]);
-      TimeHistory h;
-      h.names = d.layout.signals;
-      h.units = d.layout.units;
-      h.time_s = d.layout.time_s;
-      for (const auto& v : d.values) h.columns.emplace_back(v.begin() + static_cast<long>(row * T), v.begin() + static_cast<long>((row + 1) * T));
+    tbb::parallel_for(std::size_t{0}, rows.variant_of_row.size(), [&](std::size_t row) {
+      const auto vi = static_cast<std::size_t>(rows.variant_of_row[row]);
       std::ostringstream o;
       o.precision(17);
-      for (const char* name : kFinal) {
-        const long k = h.find(name);
-        o << "," << (k >= 0 ? h.columns[static_cast<std::size_t>(k)].back() : std::nan(""));
-      }
+      for (const auto& f : finals) o << "," << (f.empty() ? std::nan("") : f[row]);
       // Monte-Carlo samples are dispersed on purpose: comparing each with the
       // NESC family says little and costs ~10 ms a sample, so only grid
       // variants are compared.
       if (!sims.empty() && variants[vi].status == VariantStatus::Ok && variants[vi].row.sample < 0) {
-        const reference::CaseComparison c = reference::compare_case(id, h, sims);
+        const reference::CaseComparison cmp = reference::compare_case(id, store.history(vi), sims);
         double worst = 0.0;
         std::string worst_signal;
-        for (const auto& sig : c.signals)
+        for (const auto& sig : cmp.signals)
           if (sig.tolerance > 0.0 && sig.nearest_dev / sig.tolerance > worst) {
             worst = sig.nearest_dev / sig.tolerance;
             worst_signal = sig.signal;
           }
-        o << "," << c.count(reference::SignalComparison::Verdict::Inside) << ","
-          << c.count(reference::SignalComparison::Verdict::Outside) << "," << worst_signal << "," << worst;
+        o << "," << cmp.count(reference::SignalComparison::Verdict::Inside) << ","
+          << cmp.count(reference::SignalComparison::Verdict::Outside) << "," << worst_signal << "," << worst;
       } else {
         o << ",,,,";
       }
       lines[vi] = o.str();
     });
   }
+  if (progress) progress->phase("summary: case", ids.size(), ids.size());
   std::ostringstream out;
   out.precision(17);
   out << "variant,case,integrator,step_s,atmosphere,gravity_direction,constants,recording_lag_frames,sample";
@@ -350,31 +434,41 @@ void write_variant_summary(const fs::path& store, const fs::path& data_dir, cons
     for (double dlt : r.deltas) out << "," << dlt;
     out << "," << to_string(variants[i].status) << "," << msg << lines[i] << "\n";
   }
-  write_text_atomically(csv, out.str());
+  return out.str();
 }
 
-void write_monte_carlo_statistics(const fs::path& store, const fs::path& csv) {
-  const std::vector<StoredVariant> variants = read_variants(store);
+std::string monte_carlo_statistics_csv(const StoreReader& store, Progress* progress) {
+  const std::vector<StoredVariant> variants = store.variants();
   std::ostringstream out;
   out.precision(17);
   out << "case,grid,signal,unit,time_s,samples,mean,std,p01,p50,p99\n";
-  for (const std::string& id : read_case_ids(store)) {
-    const CaseData d = read_case_data(store, id);
-    const std::size_t T = d.layout.time_s.size();
+  const std::vector<std::string> ids = store.case_ids();
+  for (const std::string& id : ids) {
+    const CaseRows d = store.case_rows(id);
+    const std::size_t T = d.layout.time_s.size(), signals = d.layout.signals.size();
     std::map<std::string, std::vector<std::size_t>> rows_of_grid;
     for (std::size_t row = 0; row < d.variant_of_row.size(); ++row) {
       const StoredVariant& v = variants[static_cast<std::size_t>(d.variant_of_row[row])];
       if (v.row.sample >= 0 && v.status == VariantStatus::Ok) rows_of_grid[grid_key(v.row)].push_back(row);
     }
-    for (const auto& [grid, rows] : rows_of_grid) {
-      std::string grid_text = grid;
-      std::replace(grid_text.begin(), grid_text.end(), ',', ' ');
-      for (std::size_t k = 0; k < d.layout.signals.size(); ++k) {
+    if (rows_of_grid.empty()) continue;
+    // In parallel over signals (each task holds one signal, rows x T); the
+    // text is put together in the fixed order case, grid, signal, time.
+    std::vector<std::vector<std::string>> text(signals, std::vector<std::string>(rows_of_grid.size()));
+    std::atomic<std::size_t> finished{0};
+    tbb::parallel_for(std::size_t{0}, signals, [&](std::size_t k) {
+      const std::vector<double> values = store.signal(id, d.layout.signals[k]);
+      std::size_t g = 0;
+      for (const auto& [grid, rows] : rows_of_grid) {
+        std::string grid_text = grid;
+        std::replace(grid_text.begin(), grid_text.end(), ',', ' ');
+        std::ostringstream o;
+        o.precision(17);
         std::vector<double> x(rows.size());
         for (std::size_t t = 0; t < T; ++t) {
           double sum = 0.0;
           for (std::size_t i = 0; i < rows.size(); ++i) {
-            x[i] = d.values[k][rows[i] * T + t];
+            x[i] = values[rows[i] * T + t];
             sum += x[i];
           }
           const double n = static_cast<double>(rows.size());
@@ -384,15 +478,28 @@ void write_monte_carlo_statistics(const fs::path& store, const fs::path& csv) {
           // Only three order statistics are needed (and their neighbours):
           // partial selection instead of a full sort.
           sort_for_percentiles(x);
-          out << id << "," << grid_text << "," << d.layout.signals[k] << "," << d.layout.units[k] << ","
-              << d.layout.time_s[t] << "," << rows.size() << "," << mean << ","
-              << (rows.size() > 1 ? std::sqrt(ss / (n - 1.0)) : 0.0) << "," << percentile(x, 0.01) << ","
-              << percentile(x, 0.50) << "," << percentile(x, 0.99) << "\n";
+          o << id << "," << grid_text << "," << d.layout.signals[k] << "," << d.layout.units[k] << ","
+            << d.layout.time_s[t] << "," << rows.size() << "," << mean << ","
+            << (rows.size() > 1 ? std::sqrt(ss / (n - 1.0)) : 0.0) << "," << percentile(x, 0.01) << ","
+            << percentile(x, 0.50) << "," << percentile(x, 0.99) << "\n";
         }
+        text[k][g++] = o.str();
       }
-    }
+      if (progress) progress->phase("statistics: signal", ++finished, signals);
+    });
+    for (std::size_t g = 0; g < rows_of_grid.size(); ++g)
+      for (std::size_t k = 0; k < signals; ++k) out << text[k][g];
   }
-  write_text_atomically(csv, out.str());
+  return out.str();
+}
+
+void write_variant_summary(const fs::path& store, const fs::path& data_dir, const reference::Catalog& catalog,
+                           const fs::path& csv) {
+  write_text_atomically(csv, variant_summary_csv(StoreReader(store), data_dir, catalog, nullptr));
+}
+
+void write_monte_carlo_statistics(const fs::path& store, const fs::path& csv) {
+  write_text_atomically(csv, monte_carlo_statistics_csv(StoreReader(store), nullptr));
 }
 
 }  // namespace sixdof::batch

@@ -1,7 +1,10 @@
-// Runs a variant spec as one batch into one store (batch_store.hpp):
-// oneTBB over variants (one workspace per task, results independent of the
-// thread count and order), one writer thread fed by a bounded queue, a
-// progress display, --resume, and the CSV summaries at the end.
+// Runs a variant spec as one batch into one store (batch_store.hpp): oneTBB
+// over the store's chunks (a few variants of one case each, run in lane
+// packs where they can and compressed by the thread that ran them; results
+// independent of the thread count and order), one writer thread appending
+// them to the journal through a bounded queue (memory bounded by the queue,
+// not by the sample count), a progress display of every phase, --resume,
+// and the CSV summaries at the end.
 #pragma once
 #include <filesystem>
 #include <functional>
@@ -18,16 +21,18 @@ class Catalog;
 namespace sixdof::batch {
 
 class BatchStore;
+class StoreReader;
+class Progress;
 
 // Shares a batch among processes (batch/mpi_batch.hpp: MPI ranks). Without
 // one, this process runs every pending variant.
 class BatchPartition {
  public:
   virtual ~BatchPartition() = default;
-  // Calls run_variant(index) in parallel (oneTBB) for this process's share
-  // of the batch; `pending` is the store's pending variants.
+  // Calls run_chunk(position) in parallel (oneTBB) for this process's share
+  // of the batch; `pending` is the store's pending chunks (BatchStore::chunks()).
   virtual void run(BatchStore& store, const std::vector<std::size_t>& pending,
-                   const std::function<void(std::size_t)>& run_variant) = 0;
+                   const std::function<void(std::size_t)>& run_chunk) = 0;
   // After this process's results are stored. The coordinator gathers the
   // others' results into its store, updates the counts and returns true (it
   // finalizes); the others close their store and return false.
@@ -38,6 +43,7 @@ struct BatchOptions {
   int threads = 0;              // 0: all cores
   bool quiet = false;
   bool resume = false;          // complete an interrupted store instead of starting over
+  bool force = false;           // replace an existing store of another spec (or an unfinished one)
   std::optional<long> sample;   // run only this Monte-Carlo sample (all grid points)
   // Lane-pack width for eligible variants (batch/lane_packs.hpp); 1: every
   // variant alone on the scalar path (--no-lanes), which agrees with the
@@ -64,6 +70,11 @@ BatchReport run_batch(const sweeps::VariantSpec& spec, const reference::Catalog&
 // deviation from the NESC family (when the case has reference data); for
 // Monte-Carlo stores, per grid point, signal and record time the mean,
 // standard deviation and 1/50/99 percentiles over the successful samples.
+// The text of each, from a store finished or not, in parallel over signals;
+// `progress` (may be null) shows the phase.
+std::string variant_summary_csv(const StoreReader& store, const std::filesystem::path& data_dir,
+                                const reference::Catalog& catalog, Progress* progress);
+std::string monte_carlo_statistics_csv(const StoreReader& store, Progress* progress);
 void write_variant_summary(const std::filesystem::path& store, const std::filesystem::path& data_dir,
                            const reference::Catalog& catalog, const std::filesystem::path& csv);
 void write_monte_carlo_statistics(const std::filesystem::path& store, const std::filesystem::path& csv);

@@ -1,41 +1,48 @@
-// One HDF5 file per batch (docs/batch.md):
+// One HDF5 file per batch (docs/batch.md, "The store"):
 //   /                         attributes: format, sixdof_version, git_revision,
-//                             spec_name, spec_toml, master_seed, complete
+//                             spec_name, spec_toml, master_seed (uint64),
+//                             complete (0 or 1), store_id (uint64)
 //   /results/variants/        one entry per variant: case, integrator, step_s,
 //                             atmosphere, gravity_direction, constants,
-//                             recording_lag_frames, sample, row, status,
-//                             message; dispersed/<parameter> (the delta)
-//   /results/cases/<id>/      time [T], variant [n] (variant index of each row),
-//                             signals/<name> [n x T] with a units attribute
+//                             recording_lag_frames, sample, row, status (enum
+//                             pending/ok/failed), message (UTF-8);
+//                             dispersed/<parameter> (the delta)
+//   /results/cases/<id>/      time [T] and variant [n] (dimension scales),
+//                             signals/<name> [n x T] with units, chunked by
+//                             rows (all T of a few variants per chunk),
+//                             shuffle + deflate, NaN where nothing was stored
 //   /run                      attributes that depend on the machine: threads,
-//                             wall time, host (never under /results)
-// Status: 0 pending, 1 ok, 2 failed (message says why).
+//                             wall_time_s, host, variants_run_this_time
 //
-// Crash safety: while a batch runs, every dataset is allocated at creation
-// and uncompressed, so writing results never changes the file's metadata;
-// a variant's status is written only after its data has been flushed. A
-// batch killed at any moment leaves a file that opens, in which every
-// variant marked done is complete. finalize() writes the compressed store
-// (shuffle + deflate) as an in-memory image and renames it over the file.
+// Writing (the protocol, docs/batch.md "Crash safety"):
+//  - create() builds the layout, every variant pending and no signal data,
+//    under "<store>.creating" and renames it into place: a half-created
+//    store never has the store's name.
+//  - While the batch runs the file is not written at all. Finished chunks
+//    (rows_per_chunk variants of one case, all record times) are compressed
+//    by the threads that computed them (encode_chunk) and appended by one
+//    writer to the journal "<store>.journal" (chunk_journal.hpp), which holds
+//    each chunk's data, statuses and messages in one checksummed record.
+//  - finalize() builds the finished store under "<store>.assembling" with
+//    H5Dwrite_chunk of the journal's compressed chunks (copied, never
+//    decompressed), fsyncs it, renames it over the store and then removes
+//    the journal.
+// So a batch killed at any instant leaves a store that opens (the readers
+// below read an unfinished store through its journal) and holds every
+// variant its journal marks done, with its message; --resume runs the rest.
 #pragma once
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
-#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "batch/store_types.hpp"
 #include "core/recording/time_history.hpp"
 
 namespace sixdof::batch {
-
-struct StoreError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-enum class VariantStatus : std::int32_t { Pending = 0, Ok = 1, Failed = 2 };
-const char* to_string(VariantStatus s);
 
 // What the store needs to know of each variant to lay out the file.
 struct VariantRow {
@@ -62,9 +69,35 @@ struct StoreHeader {
   std::vector<std::string> dispersion_parameters;
 };
 
+// The rows of one case that are compressed and stored together.
+struct StoreChunk {
+  std::size_t block = 0;               // the case's position in the store
+  std::uint64_t index = 0;             // the chunk's index in its case
+  std::vector<std::size_t> variants;   // in row order
+};
+
+// One finished variant, as the store takes it.
+struct VariantOutcome {
+  const TimeHistory* history = nullptr;  // null or short: NaN where nothing was recorded
+  VariantStatus status = VariantStatus::Failed;
+  std::string message;
+};
+
+struct RunAttributes {
+  int threads = 0;
+  double wall_time_s = 0.0;
+  std::string host;
+  std::uint64_t variants_run_this_time = 0;
+};
+
+// Rows (variants) per chunk, all T record times each: at most 8 (one lane
+// pack), fewer where 8 rows would exceed 1 MiB per signal chunk.
+std::size_t rows_per_chunk(std::size_t record_times, std::size_t rows);
+
 class BatchStore {
  public:
-  // Creates (truncates) the store with every dataset allocated.
+  // Creates the store (every variant pending) and an empty journal,
+  // replacing what was there (the caller decides whether it may).
   static BatchStore create(const std::filesystem::path& file, const StoreHeader& header,
                            const std::vector<VariantRow>& variants, const std::vector<CaseLayout>& cases);
   // Opens an unfinished store to complete it; the spec must be the same text.
@@ -76,23 +109,33 @@ class BatchStore {
   BatchStore& operator=(BatchStore&&) noexcept;
   ~BatchStore();
 
+  const std::filesystem::path& file() const;
   std::vector<VariantStatus> statuses() const;
-  // Writes the variant's recorded rows (rows missing at the end stay NaN).
-  void write_data(std::size_t variant, const TimeHistory& history);
-  // Makes everything written so far durable (H5Fflush).
-  void flush();
-  void write_status(std::size_t variant, VariantStatus status, const std::string& message);
-  // Closes the in-progress file and replaces it by the compressed store with
-  // the given /run attributes. The store object is unusable afterwards.
-  void finalize(const std::vector<std::pair<std::string, std::string>>& run_attributes);
+  // Every chunk of the store, case by case in row order.
+  const std::vector<StoreChunk>& chunks() const;
+  // The chunks none of whose variants is stored yet (positions in chunks()).
+  std::vector<std::size_t> pending_chunks() const;
+
+  // The compressed journal record of chunk `chunk` (one outcome per variant,
+  // in its order). Thread-safe and touches no file: the worker threads call it.
+  std::vector<unsigned char> encode_chunk(std::size_t chunk, const std::vector<VariantOutcome>& outcomes) const;
+  // Appends an encoded chunk to the journal; its variants are then done.
+  void commit_chunk(std::size_t chunk, const std::vector<unsigned char>& encoded);
+  void store_chunk(std::size_t chunk, const std::vector<VariantOutcome>& outcomes) {
+    commit_chunk(chunk, encode_chunk(chunk, outcomes));
+  }
+
+  // Builds the finished store from the journal (see above). `progress` is
+  // called with (chunks written, chunks) as it goes. Unusable afterwards.
+  void finalize(const RunAttributes& run, const std::function<void(std::size_t, std::size_t)>& progress = {});
 
   // Shards (batch/shards.hpp): an empty store of the same batch (same
   // header, variants and case layouts, every variant pending) that another
-  // process fills; absorb() copies into this store the variants finished in
-  // such a shard and pending here (data, flush, then statuses, flush) and
-  // returns how many. A shard of another batch (different spec text or
-  // shape) is a StoreError naming it.
-  BatchStore create_shard(const std::filesystem::path& shard);
+  // process fills; absorb() appends to this store's journal the chunks
+  // finished in such a shard and pending here (the records copied as they
+  // are) and returns how many variants they hold. A shard of another batch
+  // (different spec text or shape) is a StoreError naming it.
+  BatchStore create_shard(const std::filesystem::path& shard) const;
   std::size_t absorb(const std::filesystem::path& shard);
 
   struct Impl;
@@ -102,25 +145,66 @@ class BatchStore {
   std::unique_ptr<Impl> impl_;
 };
 
+// "<store>.journal"
+std::filesystem::path journal_path(const std::filesystem::path& store_file);
+
 // Reading a store (finished or not).
 struct StoredVariant {
   VariantRow row;
   VariantStatus status = VariantStatus::Pending;
   std::string message;
 };
+// One case's layout and which variant each row holds.
+struct CaseRows {
+  CaseLayout layout;
+  std::vector<std::int64_t> variant_of_row;
+};
+
+// A store opened for reading, finished or not (an unfinished one is read
+// through its journal). Chunks are decoded by the calling thread: one
+// reader serves many threads at once (statistics run in parallel over
+// signals).
+class StoreReader {
+ public:
+  explicit StoreReader(const std::filesystem::path& file);
+  StoreReader(StoreReader&&) noexcept;
+  ~StoreReader();
+  bool complete() const;
+  const std::string& spec_toml() const;
+  std::vector<StoredVariant> variants() const;
+  std::vector<std::string> dispersion_parameters() const;
+  std::vector<std::string> case_ids() const;
+  CaseRows case_rows(const std::string& case_id) const;
+  // One signal of one case: [rows x T] values, row-major.
+  std::vector<double> signal(const std::string& case_id, const std::string& signal) const;
+  // Record time k of each listed signal: [signal][row].
+  std::vector<std::vector<double>> column(const std::string& case_id, const std::vector<std::string>& signals,
+                                          std::size_t k) const;
+  // The recorded history of one variant, up to its last record (NaN rows
+  // before it kept). A variant not yet run is a StoreError ("variant K has
+  // not run").
+  TimeHistory history(std::size_t variant) const;
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+// One-call forms of the reader.
 std::vector<StoredVariant> read_variants(const std::filesystem::path& file);
 std::vector<std::string> read_dispersion_parameters(const std::filesystem::path& file);
-// The recorded history of one variant, as a TimeHistory (NaN rows kept).
 TimeHistory read_variant_history(const std::filesystem::path& file, std::size_t variant);
-// Every signal of one case: [rows x T] values, for statistics.
+std::vector<std::string> read_case_ids(const std::filesystem::path& file);
+// Every signal of one case: [rows x T] values.
 struct CaseData {
   CaseLayout layout;
   std::vector<std::int64_t> variant_of_row;
   std::vector<std::vector<double>> values;  // values[signal][row * T + k]
 };
 CaseData read_case_data(const std::filesystem::path& file, const std::string& case_id);
-std::vector<std::string> read_case_ids(const std::filesystem::path& file);
-// Byte-for-byte equality of every dataset and attribute under /results.
+// Equality of every value under /results of two finished stores (numbers bit
+// for bit, strings as text; an unfinished store differs from everything).
 bool results_equal(const std::filesystem::path& a, const std::filesystem::path& b, std::string* difference = nullptr);
 
 }  // namespace sixdof::batch

@@ -198,7 +198,7 @@ void broadcast_go(int& go) {
   wait_sleeping(r);
 }
 
-// The fault-test hook (mpi_batch.hpp): how many variants rank 1 takes before it dies.
+// The fault-test hook (mpi_batch.hpp): how many chunks rank 1 takes before it dies.
 std::optional<std::size_t> kill_rank1_after() {
   const char* k = std::getenv("SIXDOF_TEST_KILL_RANK1_AFTER");
   if (!k || !*k) return std::nullopt;
@@ -209,7 +209,7 @@ class Coordinator final : public BatchPartition {
  public:
   Coordinator(const Session& s, fs::path store_file) : session_(s), store_file_(std::move(store_file)) {}
   void run(BatchStore& store, const std::vector<std::size_t>& pending,
-           const std::function<void(std::size_t)>& run_variant) override {
+           const std::function<void(std::size_t)>& run_chunk) override {
     try {  // the store's writer thread is running: an error here stops the job
       for (int r = 1; r < session_.size(); ++r) store.create_shard(shard_path(store_file_, r));
     } catch (const std::exception& e) {
@@ -220,7 +220,7 @@ class Coordinator final : public BatchPartition {
     dispenser_.emplace(pending, session_.size());
     dispenser_->start([](std::vector<char>&) { throw std::runtime_error("MPI: a result message in a batch"); });
     // Under the fault-test hook rank 0 only dispenses, so that what is stored when rank 1 dies is known.
-    if (!kill_rank1_after()) drain([&] { return dispenser_->next_local(); }, run_variant);
+    if (!kill_rank1_after()) drain([&] { return dispenser_->next_local(); }, run_chunk);
   }
   bool finish(std::optional<BatchStore>& store, std::size_t& done, std::size_t& failed) override {
     dispenser_->join();  // every rank has stored its variants and closed its shard
@@ -244,8 +244,8 @@ class Coordinator final : public BatchPartition {
 class Worker final : public BatchPartition {
  public:
   explicit Worker(int rank) : rank_(rank), requester_(rank == 1 ? kill_rank1_after() : std::nullopt) {}
-  void run(BatchStore&, const std::vector<std::size_t>&, const std::function<void(std::size_t)>& run_variant) override {
-    drain([&] { return requester_.next(); }, run_variant);
+  void run(BatchStore&, const std::vector<std::size_t>&, const std::function<void(std::size_t)>& run_chunk) override {
+    drain([&] { return requester_.next(); }, run_chunk);
   }
   bool finish(std::optional<BatchStore>& store, std::size_t&, std::size_t&) override {
     store.reset();  // closed before rank 0 reads it

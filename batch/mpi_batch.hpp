@@ -3,20 +3,23 @@
 // "Running under MPI".
 //
 // Work sharing: rank 0 is the dispenser. It holds the list of pending
-// variants (or cases) and answers each request of a rank with the next few
-// indices (at most the rank's thread count, and at most 1/(2 x ranks) of
-// what is left, so the last pieces are small: dynamic load balancing for
-// variants that differ a lot in cost). Within a rank oneTBB threads take
-// the indices one by one; rank 0 computes too.
+// chunks of the store (batch_store.hpp: a few variants of one case each, the
+// unit that is stored) and answers each request of a rank with the next few
+// (at most the rank's thread count, and at most 1/(2 x ranks) of what is
+// left, so the last pieces are small: dynamic load balancing for variants
+// that differ a lot in cost). Within a rank oneTBB threads take the chunks
+// one by one and run their variants in lane packs where they can, as a
+// single process does; rank 0 computes too.
 //
 // Output of a batch: rank 0 writes the store itself; rank R > 0 writes its
-// shard "<stem>.rank<R>.h5" (batch/shards.hpp), a store of the same batch
-// in which only its variants are done, with the same crash safety. At the
-// end rank 0 absorbs the shards into the store and finalizes it, so the
+// shard "<stem>.rank<R>.h5" (batch/shards.hpp), an empty store of the same
+// batch whose journal receives the chunks rank R computes. At the end rank 0
+// absorbs the shards by copying their journal records (compressed chunks,
+// never decompressed) into its journal and assembles the store, so the
 // result is one ordinary store (export, --resume, summaries unchanged), bit
 // for bit the single-process one. If a rank dies, mpirun stops the job; the
-// store and the shards hold every variant finished and stored before, and
-// --resume (with or without mpirun) absorbs the shards and runs the rest.
+// store and the shards hold every chunk stored before, and --resume (with or
+// without mpirun) absorbs the shards and runs the rest.
 //
 // check / run / compare: the cases are shared out the same way and their
 // results sent to rank 0, which writes every output as a single process
@@ -59,7 +62,7 @@ class Session {
 // whole job (MPI_Abort, exit code 2); what was stored stays stored.
 //
 // Test hook (the fault test): with SIXDOF_TEST_KILL_RANK1_AFTER=K rank 0
-// only dispenses, and rank 1 takes K variants, stores them, closes its shard
+// only dispenses, and rank 1 takes K chunks, stores them, closes its shard
 // and dies with SIGKILL.
 std::optional<BatchReport> run_batch(const Session& session, const sweeps::VariantSpec& spec,
                                      const reference::Catalog& catalog, const std::filesystem::path& data_dir,

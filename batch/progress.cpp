@@ -12,6 +12,13 @@ Progress::Progress(std::size_t total, std::size_t already_done, bool quiet)
   start_ = last_print_ = std::chrono::steady_clock::now();
 }
 
+void Progress::start(std::size_t total, std::size_t already_done) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  total_ = total;
+  start_done_ = done_ = already_done;
+  start_ = last_print_ = std::chrono::steady_clock::now();
+}
+
 void Progress::stored(std::size_t done, std::size_t failed) {
   std::lock_guard<std::mutex> lock(mutex_);
   done_ = done;
@@ -27,6 +34,20 @@ void Progress::stored(std::size_t done, std::size_t failed) {
 void Progress::finish() {
   std::lock_guard<std::mutex> lock(mutex_);
   print(true);
+}
+
+void Progress::phase(const char* name, std::size_t done, std::size_t total) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (quiet_) return;
+  const auto now = std::chrono::steady_clock::now();
+  if (done == 0) phase_start_ = now;
+  const bool last = done >= total;
+  if (!last && done > 0 && std::chrono::duration<double>(now - last_print_).count() < (tty_ ? 0.2 : 1.0)) return;
+  last_print_ = now;
+  const double elapsed = std::chrono::duration<double>(now - phase_start_).count();
+  std::fprintf(stderr, tty_ ? "\r%s %zu/%zu, %.1f s   %s" : "%s %zu/%zu, %.1f s\n%s", name, done, total, elapsed,
+               tty_ && last ? "\n" : "");
+  std::fflush(stderr);
 }
 
 void Progress::print(bool final_line) {

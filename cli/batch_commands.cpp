@@ -52,6 +52,7 @@ int cmd_batch(const CommonOptions& opt, const BatchCommandOptions& b) {
   options.threads = b.threads;
   options.quiet = opt.quiet;
   options.resume = b.resume;
+  options.force = b.force;
   if (b.no_lanes) options.lanes = 1;
   options.sample = b.sample;
   options.sixdof_version = SIXDOF_VERSION;

@@ -67,6 +67,7 @@ struct BatchCommandOptions {
   std::string out;
   int threads = 0;
   bool resume = false;
+  bool force = false;
   bool no_lanes = false;               // every variant on the scalar path (benchmarking, testing)
   std::optional<long> sample;
   std::vector<std::string> cases, integrators, atmospheres, gravity_directions, constants;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 
 namespace sixdof {
@@ -410,7 +411,33 @@ RootAttributes read_root_attributes_h5(const std::filesystem::path& file) {
             "listing root attributes");
   }
   RootAttributes out;
-  for (const auto& n : names) out.emplace_back(n, read_string_attribute(c, root.get(), n, "the root group"));
+  for (const auto& n : names) {
+    // Scalar numbers (the batch store's master_seed, complete, ...) as text.
+    Handle attr(c.check_id(H5Aopen(root.get(), n.c_str(), H5P_DEFAULT), "opening attribute '" + n + "'"), H5Aclose);
+    Handle type(c.check_id(H5Aget_type(attr.get()), "attribute type"), H5Tclose);
+    Handle space(c.check_id(H5Aget_space(attr.get()), "attribute space"), H5Sclose);
+    const H5T_class_t cls = H5Tget_class(type.get());
+    if ((cls == H5T_INTEGER || cls == H5T_FLOAT) && H5Sget_simple_extent_npoints(space.get()) == 1) {
+      std::ostringstream text;
+      if (cls == H5T_FLOAT) {
+        double v = 0.0;
+        c.check(H5Aread(attr.get(), H5T_NATIVE_DOUBLE, &v), "reading attribute '" + n + "'");
+        text.precision(17);
+        text << v;
+      } else if (H5Tget_sign(type.get()) == H5T_SGN_NONE) {
+        unsigned long long v = 0;
+        c.check(H5Aread(attr.get(), H5T_NATIVE_ULLONG, &v), "reading attribute '" + n + "'");
+        text << v;
+      } else {
+        long long v = 0;
+        c.check(H5Aread(attr.get(), H5T_NATIVE_LLONG, &v), "reading attribute '" + n + "'");
+        text << v;
+      }
+      out.emplace_back(n, text.str());
+      continue;
+    }
+    out.emplace_back(n, read_string_attribute(c, root.get(), n, "the root group"));
+  }
   return out;
 }
 

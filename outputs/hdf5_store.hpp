@@ -50,7 +50,8 @@ void write_time_history_h5(const std::filesystem::path& file, const TimeHistory&
 // OutputError if the file cannot be opened or is not laid out as above.
 TimeHistory read_time_history_h5(const std::filesystem::path& file);
 
-// The root string attributes, in creation order when tracked.
+// The root attributes, in creation order when tracked: strings as they are,
+// scalar numbers as text (integers exactly, floating point to 17 digits).
 RootAttributes read_root_attributes_h5(const std::filesystem::path& file);
 
 // Groups of 1-D columns in one file (the explain store, docs/explain.md):

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages sixdof needs, only those that are missing.
 set -euo pipefail
-pkgs=(build-essential cmake pkg-config libeigen3-dev libtbb-dev libhdf5-dev libcli11-dev
+pkgs=(build-essential cmake pkg-config libeigen3-dev libtbb-dev libhdf5-dev libdeflate-dev libcli11-dev
       libpugixml-dev libtomlplusplus-dev libgtest-dev)
 pkgs+=(liberfa-dev)  # ERFA: time scales, IAU-76/80 Earth orientation, Sun/Moon ephemeris (orbital cases)
 pkgs+=(chromium)     # headless browser for the HTML report test (tests/report)

@@ -111,29 +111,37 @@ TEST(Shards, AbsorbCopiesFinishedVariantsPendingInTheStore) {
   const fs::path d = temp_dir("absorb");
   batch::StoreHeader h{"v", "r", "test", "spec text", 1, {}};
   std::vector<batch::VariantRow> rows(4, batch::VariantRow{"case-a", "rk4", 0.1, "equations", "full", "si", 0, -1, {}});
-  const std::vector<batch::CaseLayout> layout{{"case-a", {"x_m", "y_m"}, {"m", "m"}, {0.0, 1.0, 2.0}}};
-  auto history = [](double base) {
+  // 2^17 record times: one variant per chunk (batch::rows_per_chunk), so
+  // that the store and the shard each hold some of the chunks.
+  const std::size_t T = 131072;
+  ASSERT_EQ(batch::rows_per_chunk(T, rows.size()), 1u);
+  std::vector<double> time(T);
+  for (std::size_t k = 0; k < T; ++k) time[k] = static_cast<double>(k);
+  const std::vector<batch::CaseLayout> layout{{"case-a", {"x_m", "y_m"}, {"m", "m"}, time}};
+  auto history = [&](double base) {
     TimeHistory t;
     t.names = {"x_m", "y_m"};
     t.units = {"m", "m"};
-    t.time_s = {0.0, 1.0, 2.0};
-    t.columns = {{base, base + 1, base + 2}, {-base, -base - 1, -base - 2}};
+    t.time_s = time;
+    t.columns.assign(2, std::vector<double>(T));
+    for (std::size_t k = 0; k < T; ++k) {
+      t.columns[0][k] = base + static_cast<double>(k);
+      t.columns[1][k] = -base - static_cast<double>(k);
+    }
     return t;
   };
+  auto outcome = [](const TimeHistory& t, batch::VariantStatus s, const char* message) {
+    return std::vector<batch::VariantOutcome>{{&t, s, message}};
+  };
+  const TimeHistory h10 = history(10.0), h99 = history(99.0), h20 = history(20.0), h30 = history(30.0);
   batch::BatchStore store = batch::BatchStore::create(d / "s.h5", h, rows, layout);
-  store.write_data(0, history(10.0));
-  store.flush();
-  store.write_status(0, batch::VariantStatus::Ok, "ok");
+  ASSERT_EQ(store.chunks().size(), 4u);
+  store.store_chunk(0, outcome(h10, batch::VariantStatus::Ok, "ok"));
   {
     batch::BatchStore shard = store.create_shard(batch::shard_path(d / "s.h5", 1));
-    shard.write_data(0, history(99.0));  // done in the store already: must not be copied
-    shard.write_data(1, history(20.0));
-    shard.write_data(2, history(30.0));
-    shard.flush();
-    shard.write_status(0, batch::VariantStatus::Ok, "ok");
-    shard.write_status(1, batch::VariantStatus::Ok, "ok");
-    shard.write_status(2, batch::VariantStatus::Failed, "diverged");
-    shard.flush();
+    shard.store_chunk(0, outcome(h99, batch::VariantStatus::Ok, "ok"));  // done in the store already: must not be copied
+    shard.store_chunk(1, outcome(h20, batch::VariantStatus::Ok, "ok"));
+    shard.store_chunk(2, outcome(h30, batch::VariantStatus::Failed, "diverged"));
   }
   EXPECT_EQ(batch::find_shards(d / "s.h5"), std::vector<fs::path>{d / "s.rank1.h5"});
   EXPECT_EQ(batch::absorb_shards(store, d / "s.h5"), 2u);
@@ -211,15 +219,15 @@ TEST(MpiBatch, KilledRankLeavesItsVariantsAndResumeCompletes) {
   // Two killed runs, one resumed under mpirun, one by a single process.
   for (const bool resume_under_mpi : {true, false}) {
     const fs::path out = d / (resume_under_mpi ? "killed_mpi.h5" : "killed_single.h5");
-    // Rank 0 only dispenses; rank 1 takes `kept` variants, stores them,
+    // Rank 0 only dispenses; rank 1 takes one chunk (8 variants), stores it,
     // closes its shard and dies (SIGKILL); mpirun then stops the job.
-    const int kept = 3;
-    const Outcome o = shell(mpirun(2, "SIXDOF_TEST_KILL_RANK1_AFTER=" + std::to_string(kept)) + "mc " + spec.string() +
+    const Outcome o = shell(mpirun(2, "SIXDOF_TEST_KILL_RANK1_AFTER=1") + "mc " + spec.string() +
                             " -o " + out.string() + " --threads 1 -q" + kDirs);
     ASSERT_NE(o.exit_code, 0) << "the job survived its rank 1:\n" << o.output;
     ASSERT_TRUE(fs::exists(batch::shard_path(out, 1))) << o.output;
-    EXPECT_EQ(finished(batch::shard_path(out, 1)), static_cast<std::size_t>(kept));
-    const std::size_t in_store = finished(out);  // the first variant of each case (the layout probes)
+    const std::size_t kept = finished(batch::shard_path(out, 1));
+    EXPECT_EQ(kept, 8u);
+    const std::size_t in_store = finished(out);  // rank 0 only dispensed
     ASSERT_LT(in_store + kept, 24u) << "the batch finished before rank 1 died; the test did not test";
     if (resume_under_mpi) {
       // Rank 0 absorbs the shard; three ranks share the rest.

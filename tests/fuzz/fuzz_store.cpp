@@ -5,7 +5,9 @@
 // progress or finished), giving files that HDF5 opens but whose content is
 // damaged the ways a foreign, older or hand-edited store can be (missing or
 // resized datasets, wrong types, odd attributes, out-of-range indices,
-// truncation). Then every reader entry point runs on the result.
+// truncation). An unfinished store comes with its journal, cut short and
+// with one byte changed where the input says (a torn or damaged journal).
+// Then every reader entry point runs on the result.
 #include <hdf5.h>
 
 #include <cstdint>
@@ -27,8 +29,15 @@ namespace fs = std::filesystem;
 
 const char* kSpec = "name = \"fuzz\"\ncases = [\"c1\", \"c2\"]\n";
 
-// Two cases, five variants (one dispersion), variants 0-2 written.
-std::vector<unsigned char> make_template(bool finished) {
+// Two cases, five variants (one dispersion), case c1's chunk (variants 0-2) stored.
+struct Template {
+  std::vector<unsigned char> store, journal;
+};
+std::vector<unsigned char> slurp(const fs::path& f) {
+  std::ifstream in(f, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+Template make_template(bool finished) {
   const fs::path file = fuzz::scratch(finished ? "template-finished.h5" : "template-open.h5");
   batch::StoreHeader h{"0", "fuzz", "fuzz", kSpec, 1, {"aero.CD"}};
   std::vector<batch::VariantRow> rows;
@@ -38,20 +47,16 @@ std::vector<unsigned char> make_template(bool finished) {
                                        {"c2", {"altitudeMsl_ft"}, {"ft"}, {0.0, 0.5}}};
   {
     batch::BatchStore s = batch::BatchStore::create(file, h, rows, cases);
-    for (std::size_t v = 0; v < 3; ++v) {
-      TimeHistory th;
-      th.names = {"altitudeMsl_ft", "mach"};
-      th.units = {"ft", "nd"};
-      th.time_s = {0.0, 1.0};
-      th.columns = {{1.0, 2.0}, {0.1, 0.2}};
-      s.write_data(v, th);
-      s.write_status(v, v == 1 ? batch::VariantStatus::Failed : batch::VariantStatus::Ok, "m");
-    }
-    s.flush();
-    if (finished) s.finalize({{"threads", "1"}});
+    TimeHistory th;
+    th.names = {"altitudeMsl_ft", "mach"};
+    th.units = {"ft", "nd"};
+    th.time_s = {0.0, 1.0};
+    th.columns = {{1.0, 2.0}, {0.1, 0.2}};
+    s.store_chunk(0, {{&th, batch::VariantStatus::Ok, "m"}, {&th, batch::VariantStatus::Failed, "m"},
+                      {&th, batch::VariantStatus::Ok, "m"}});
+    if (finished) s.finalize({});
   }
-  std::ifstream in(file, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
+  return {slurp(file), finished ? std::vector<unsigned char>{} : slurp(batch::journal_path(file))};
 }
 
 // Every object path of a file (groups and datasets), visit order.
@@ -178,13 +183,21 @@ void reader(F&& f) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  static const std::vector<unsigned char> templates[2] = {make_template(false), make_template(true)};
+  static const Template templates[2] = {make_template(false), make_template(true)};
   static const fs::path file = fuzz::scratch("store.h5");
   static const fs::path csv = fuzz::scratch("store.stats.csv");
   Input in{data, size};
-  const auto& t = templates[in.byte() & 1];
-  fuzz::write_file(file, t.data(), t.size());
-  if (const std::size_t cut = edit(file, in); cut && cut < t.size()) fs::resize_file(file, cut);
+  const Template& t = templates[in.byte() & 1];
+  fuzz::write_file(file, t.store.data(), t.store.size());
+  fs::remove(batch::journal_path(file));
+  if (!t.journal.empty()) {
+    std::vector<unsigned char> j = t.journal;
+    const std::size_t cut = j.size() - (in.byte() % 2 ? in.byte() * 7 % j.size() : 0);
+    j.resize(cut);
+    if (!j.empty() && in.byte() % 2) j[(in.byte() * 131u + in.byte()) % j.size()] ^= static_cast<unsigned char>(in.byte() | 1);
+    fuzz::write_file(batch::journal_path(file), j.data(), j.size());
+  }
+  if (const std::size_t cut = edit(file, in); cut && cut < t.store.size()) fs::resize_file(file, cut);
 
   reader([&] { batch::BatchStore::is_complete(file); });
   reader([&] { batch::read_dispersion_parameters(file); });
@@ -198,17 +211,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   reader([&] { batch::write_monte_carlo_statistics(file, csv); });
   reader([&] {
     batch::BatchStore s = batch::BatchStore::open_for_resume(file, kSpec);
-    const std::vector<batch::VariantStatus> st = s.statuses();
     TimeHistory th;
     th.names = {"altitudeMsl_ft"};
     th.units = {"ft"};
     th.time_s = {0.0};
     th.columns = {{3.0}};
-    for (std::size_t v = 0; v < std::min<std::size_t>(st.size(), 8); ++v) {
-      s.write_data(v, th);
-      s.write_status(v, batch::VariantStatus::Ok, "fuzz");
-    }
-    s.flush();
+    for (std::size_t c : s.pending_chunks())
+      s.store_chunk(c, std::vector<batch::VariantOutcome>(s.chunks()[c].variants.size(),
+                                                          {&th, batch::VariantStatus::Ok, "fuzz"}));
+    s.finalize({});
   });
   // Every reader closes what it opens, on success and on error: a leaked
   // identifier keeps the file open (and its memory) for the process's life.

@@ -473,9 +473,11 @@ sigma = 0.001
   EXPECT_GT(a.failed, 0u);  // the failure path is part of what is compared
   EXPECT_LT(a.failed, a.variants);
   EXPECT_EQ(a.failed, b.failed);
-  // (rk4, euler) x (case 9, case 6) x 2 packs of 4 lanes; dp54, the remainders
-  // and the first variant of each case (run first for the store layout) alone.
-  EXPECT_EQ(a.in_lane_packs, 32u);
+  // Packs form inside a store chunk (8 rows of a case, batch::rows_per_chunk):
+  // per case rows 0-7 (rk4) give two packs of 4, rows 9-15 (euler) one pack
+  // and 3 alone; rows 8, 16-17 (grid points split by a chunk boundary) and
+  // dp54 run alone.
+  EXPECT_EQ(a.in_lane_packs, 24u);
   EXPECT_EQ(b.in_lane_packs, 0u);
   // The same statuses and messages; every history within the lane contract.
   const auto va = batch::read_variants(d / "lanes.h5"), vb = batch::read_variants(d / "scalar.h5");

@@ -266,9 +266,9 @@ TEST(ReliabilityStore, DamagedOrForeignStoresAreOneClearError) {
   const Case cases[] = {
       {damaged("truncated", truncate_to_half), "opening the store"},
       {damaged("older", [](const fs::path& f) { set_root_attribute(f, "format", ""); }),
-       "no 'format' attribute: not a sixdof batch store, or one from a version before sixdof-batch-1"},
+       "no 'format' attribute: not a sixdof batch store"},
       {damaged("other_version", [](const fs::path& f) { set_root_attribute(f, "format", "sixdof-batch-0"); }),
-       "store format 'sixdof-batch-0', this sixdof reads 'sixdof-batch-1'"},
+       "store format 'sixdof-batch-0', this sixdof reads 'sixdof-batch-2'"},
       {damaged("not_hdf5", [](const fs::path& f) { write_text(f, "time,altitudeMsl_ft\n0,1\n"); }), "opening the store"},
   };
   for (const Case& c : cases) {

@@ -37,11 +37,10 @@ fs::path tiny_store(const fs::path& dir) {
   th.units = {"ft"};
   th.time_s = {0.0, 1.0};
   th.columns = {{1.0, 2.0}};
-  for (std::size_t v = 0; v < 2; ++v) {
-    s.write_data(v, th);
-    s.write_status(v, batch::VariantStatus::Ok, "ok");
-  }
-  s.flush();
+  for (std::size_t c = 0; c < s.chunks().size(); ++c)
+    s.store_chunk(c, std::vector<batch::VariantOutcome>(s.chunks()[c].variants.size(),
+                                                        batch::VariantOutcome{&th, batch::VariantStatus::Ok, "ok"}));
+  s.finalize({});
   return f;
 }
 
@@ -94,18 +93,19 @@ TEST(ReaderRegressions, StoreWithInconsistentDatasetsIsRefused) {
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
     const hid_t h = H5Fopen(f.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
     const hid_t ds = H5Dopen2(h, "results/variants/status", H5P_DEFAULT);
-    const std::int32_t st[2] = {1, 7};
-    H5Dwrite(ds, H5T_NATIVE_INT32, H5S_ALL, H5S_ALL, H5P_DEFAULT, st);
+    const hid_t type = H5Dget_type(ds);  // the enum: bytes written as they are, no conversion
+    const std::int8_t st[2] = {1, 7};
+    H5Dwrite(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, st);
+    H5Tclose(type);
     H5Dclose(ds);
     H5Fclose(h);
     expect_store_error([&] { batch::read_variants(f); }, f, "status 7");
-    expect_store_error([&] { batch::BatchStore::open_for_resume(f, "cases = [\"c\"]\n").statuses(); }, f, "status 7");
   }
   {
     // A variant's row beyond its case's signal rows (was: a write outside the dataset on --resume).
     const fs::path f = tiny_store(d);
     replace_dataset(f, "results/variants/row", {0, 9});
-    expect_store_error([&] { batch::BatchStore::open_for_resume(f, "cases = [\"c\"]\n"); }, f, "row 9 outside");
+    expect_store_error([&] { batch::read_variants(f); }, f, "row 9 outside");
   }
   {
     // A variant listed without a row in its case (was: read past the end).

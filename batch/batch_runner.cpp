@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <future>
 #include <cstring>
 #include <map>
 #include <set>
@@ -81,6 +82,21 @@ std::string grid_key(const VariantRow& r) {
   return o.str();
 }
 
+// Places the order statistics at positions `targets` (sorted, in [first,
+// last)) where a full sort would put them: select the middle target, then
+// each side's targets in its side only (O(n log k) rather than O(n k)); a
+// target at the start of its range is the range's minimum (one pass).
+void select_order_statistics(std::vector<double>& x, std::size_t first, std::size_t last, const std::size_t* t0,
+                             const std::size_t* t1) {
+  if (t0 == t1 || first >= last) return;
+  const std::size_t* mid = t0 + (t1 - t0) / 2;
+  const auto at = [&](std::size_t k) { return x.begin() + static_cast<long>(k); };
+  if (*mid == first) std::iter_swap(at(first), std::min_element(at(first), at(last)));
+  else std::nth_element(at(first), at(*mid), at(last));
+  select_order_statistics(x, first, *mid, t0, mid);
+  select_order_statistics(x, *mid + 1, last, mid + 1, t1);
+}
+
 // Puts the order statistics that percentile() reads for p = 0.01, 0.5, 0.99
 // (and their upper neighbours) in their sorted positions.
 void sort_for_percentiles(std::vector<double>& x) {
@@ -92,14 +108,8 @@ void sort_for_percentiles(std::vector<double>& x) {
     if (lo + 1 < x.size()) wanted.push_back(lo + 1);
   }
   std::sort(wanted.begin(), wanted.end());
-  // Increasing targets, each selected in the part not yet fixed, so earlier
-  // placements stay where they are.
-  std::size_t start = 0;
-  for (std::size_t k : wanted) {
-    if (k < start) continue;
-    std::nth_element(x.begin() + static_cast<long>(start), x.begin() + static_cast<long>(k), x.end());
-    start = k + 1;
-  }
+  wanted.erase(std::unique(wanted.begin(), wanted.end()), wanted.end());
+  select_order_statistics(x, 0, x.size(), wanted.data(), wanted.data() + wanted.size());
 }
 
 // Percentile by linear interpolation between order statistics (Hyndman & Fan type 7).
@@ -352,15 +362,43 @@ BatchReport run_batch(const sweeps::VariantSpec& spec, const reference::Catalog&
   progress.finish();
   if (options.partition && !options.partition->finish(store, done, failed)) return {};
 
-  // Summaries and statistics are read through the journal before the store
-  // is assembled, so that the wall time stored in it covers them.
-  const auto summaries = write_summaries(StoreReader(store_file));
+  report.variants_s = seconds();
   report.ran = done - done_before;
   report.failed = failed;
   report.in_lane_packs = in_lane_packs;
   report.ok = done - failed;
-  store->finalize({threads, seconds(), host_name(), report.ran},
-                  [&](std::size_t k, std::size_t n) { progress.phase("assembling the store: chunk", k, n); });
+  // The store is assembled (an I/O-bound copy of the journal's chunks) in
+  // a thread of its own while the statistics and summaries (CPU-bound) are
+  // computed from the journal; it takes its /run attributes when they are
+  // done, so that the stored wall time covers them.
+  std::optional<StoreReader> reader(std::in_place, store_file);  // before the assembly renames anything
+  std::promise<RunAttributes> run_attributes;
+  std::shared_future<RunAttributes> run_known = run_attributes.get_future().share();
+  std::exception_ptr assembly_error;
+  std::thread assembler([&] {
+    try {
+      store->finalize([&] { return run_known.get(); },
+                      [&](std::size_t k, std::size_t n) {
+                        if (k == n) progress.phase("store assembled: chunk", k, n);
+                      });
+    } catch (...) {
+      assembly_error = std::current_exception();
+    }
+  });
+  std::pair<std::string, std::string> summaries;
+  try {
+    summaries = write_summaries(*reader);
+  } catch (...) {
+    run_attributes.set_exception(std::current_exception());
+    assembler.join();
+    throw;
+  }
+  reader.reset();
+  report.summaries_s = seconds() - report.variants_s;
+  run_attributes.set_value({threads, seconds(), host_name(), report.ran});
+  assembler.join();
+  if (assembly_error) std::rethrow_exception(assembly_error);
+  report.assembly_s = seconds() - report.variants_s - report.summaries_s;
   save_summaries(summaries);
   report.wall_s = seconds();
   return report;
@@ -457,7 +495,19 @@ std::string monte_carlo_statistics_csv(const StoreReader& store, Progress* progr
     std::vector<std::vector<std::string>> text(signals, std::vector<std::string>(rows_of_grid.size()));
     std::atomic<std::size_t> finished{0};
     tbb::parallel_for(std::size_t{0}, signals, [&](std::size_t k) {
-      const std::vector<double> values = store.signal(id, d.layout.signals[k]);
+      // Time-major: the samples of one record time side by side (the store
+      // holds rows of all times; gathering across rows one time at a time
+      // would miss the cache on every value).
+      const std::size_t R = d.variant_of_row.size();
+      std::vector<double> by_time(R * T);
+      {
+        const std::vector<double> values = store.signal(id, d.layout.signals[k]);
+        constexpr std::size_t kBlock = 64;
+        for (std::size_t r0 = 0; r0 < R; r0 += kBlock)
+          for (std::size_t t0 = 0; t0 < T; t0 += kBlock)
+            for (std::size_t r = r0; r < std::min(R, r0 + kBlock); ++r)
+              for (std::size_t t = t0; t < std::min(T, t0 + kBlock); ++t) by_time[t * R + r] = values[r * T + t];
+      }
       std::size_t g = 0;
       for (const auto& [grid, rows] : rows_of_grid) {
         std::string grid_text = grid;
@@ -467,8 +517,9 @@ std::string monte_carlo_statistics_csv(const StoreReader& store, Progress* progr
         std::vector<double> x(rows.size());
         for (std::size_t t = 0; t < T; ++t) {
           double sum = 0.0;
+          const double* at_t = by_time.data() + t * R;
           for (std::size_t i = 0; i < rows.size(); ++i) {
-            x[i] = values[rows[i] * T + t];
+            x[i] = at_t[rows[i]];
             sum += x[i];
           }
           const double n = static_cast<double>(rows.size());

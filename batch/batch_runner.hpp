@@ -58,7 +58,10 @@ struct BatchReport {
   std::size_t variants = 0, ran = 0, ok = 0, failed = 0;
   std::size_t in_lane_packs = 0;  // of those run, how many ran in lane packs
   std::size_t ran_by_other_ranks = 0;  // of `ran`, under MPI (batch/mpi_batch.hpp)
-  double wall_s = 0.0;
+  double wall_s = 0.0;  // the whole run, every phase
+  // The phases: running and storing the variants (journal), statistics and
+  // summaries, assembling the finished store.
+  double variants_s = 0.0, summaries_s = 0.0, assembly_s = 0.0;
   std::filesystem::path store, summary_csv, stats_csv;
 };
 

@@ -788,20 +788,16 @@ void BatchStore::commit_chunk(std::size_t chunk, const std::vector<unsigned char
   }
 }
 
-void BatchStore::finalize(const RunAttributes& run, const std::function<void(std::size_t, std::size_t)>& progress) {
+void BatchStore::finalize(const std::function<RunAttributes()>& run,
+                          const std::function<void(std::size_t, std::size_t)>& progress) {
   Impl& m = *impl_;
   std::uint64_t bytes = 1 << 20;
   for (const RecordRef& r : m.journal->records()) bytes += r.size;
   for (const std::string& s : m.view.message) bytes += s.size() + 64;
   check_room(m.file, bytes + bytes / 8);
-  build_and_rename(m.api, m.file.string() + ".assembling", m.file, [&](hid_t fid) {
+  const fs::path assembling = m.file.string() + ".assembling";
+  build_and_rename(m.api, assembling, m.file, [&](hid_t fid) {
     write_layout(m.api, fid, m.view, 1);
-    Id run_group = m.api.group(fid, "run");
-    write_number_attribute(m.api, run_group.get(), "threads", H5T_NATIVE_INT32, static_cast<std::int32_t>(run.threads));
-    write_number_attribute(m.api, run_group.get(), "wall_time_s", H5T_NATIVE_DOUBLE, run.wall_time_s);
-    write_string_attribute(m.api, run_group.get(), "host", run.host);
-    write_number_attribute(m.api, run_group.get(), "variants_run_this_time", H5T_NATIVE_UINT64,
-                           run.variants_run_this_time);
     std::size_t written = 0;
     for (std::size_t b = 0; b < m.view.layouts.size(); ++b) {
       const CaseLayout& c = m.view.layouts[b];
@@ -823,6 +819,16 @@ void BatchStore::finalize(const RunAttributes& run, const std::function<void(std
       }
     }
     if (progress) progress(m.view.chunks.size(), m.view.chunks.size());
+    // The bulk of the data to disk now, while the caller may still be busy:
+    // what is left for the end is the metadata.
+    m.api.ok(H5Fflush(fid, H5F_SCOPE_GLOBAL), "flushing " + assembling.string());
+    fsync_path(assembling, "the new store");
+    const RunAttributes r = run();
+    Id run_group = m.api.group(fid, "run");
+    write_number_attribute(m.api, run_group.get(), "threads", H5T_NATIVE_INT32, static_cast<std::int32_t>(r.threads));
+    write_number_attribute(m.api, run_group.get(), "wall_time_s", H5T_NATIVE_DOUBLE, r.wall_time_s);
+    write_string_attribute(m.api, run_group.get(), "host", r.host);
+    write_number_attribute(m.api, run_group.get(), "variants_run_this_time", H5T_NATIVE_UINT64, r.variants_run_this_time);
   });
   // The finished store is in place: the journal is now a stale copy.
   fault_point("renamed");

@@ -126,8 +126,16 @@ class BatchStore {
   }
 
   // Builds the finished store from the journal (see above). `progress` is
-  // called with (chunks written, chunks) as it goes. Unusable afterwards.
-  void finalize(const RunAttributes& run, const std::function<void(std::size_t, std::size_t)>& progress = {});
+  // called with (chunks written, chunks) as it goes. `run` is called once
+  // the chunks are written and synced, for the /run attributes: a caller
+  // that runs finalize() in a thread of its own overlaps the writing with
+  // its other work (the statistics) and answers when that is done. The
+  // store object is unusable afterwards.
+  void finalize(const std::function<RunAttributes()>& run,
+                const std::function<void(std::size_t, std::size_t)>& progress = {});
+  void finalize(const RunAttributes& run) {
+    finalize([&] { return run; });
+  }
 
   // Shards (batch/shards.hpp): an empty store of the same batch (same
   // header, variants and case layouts, every variant pending) that another

@@ -15,6 +15,10 @@ namespace sixdof::batch::codec {
 // Deflate level of the store's chunks. After the shuffle most of the gain is
 // there at level 1 (measured on case-9 histories, docs/performance.md).
 inline constexpr int kDeflateLevel = 1;
+// A byte plane above this empirical entropy (bits per byte; uniform noise
+// measures ~7.9 over a 2,400-byte plane) is stored, not deflated: deflate
+// could gain at most (8 - H) / 8 of it, under 7 %, at most of the time.
+inline constexpr double kNoiseBits = 7.5;
 
 // shuffle(8) + zlib deflate of `count` doubles.
 std::vector<unsigned char> shuffle_deflate(const double* values, std::size_t count);

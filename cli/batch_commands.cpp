@@ -69,7 +69,10 @@ int cmd_batch(const CommonOptions& opt, const BatchCommandOptions& b) {
   if (!report) report = batch::run_batch(spec, catalog, data_dir, b.out, options);
   const batch::BatchReport& r = *report;
   std::cout << r.variants << " variants (" << r.ran << " run now), " << r.ok << " ok, " << r.failed << " failed, "
-            << r.wall_s << " s wall, " << r.in_lane_packs << " in lane packs";
+            << r.wall_s << " s wall";
+  if (r.ran) std::cout << " (variants " << r.variants_s << " s, statistics and summaries " << r.summaries_s
+                       << " s, store assembly " << r.assembly_s << " s)";
+  std::cout << ", " << r.in_lane_packs << " in lane packs";
   if (r.ran_by_other_ranks) std::cout << ", " << r.ran_by_other_ranks << " of them on the other MPI ranks";
   std::cout << "\n  store    " << r.store.string() << "\n  summary  " << r.summary_csv.string()
             << "\n";

@@ -8,12 +8,18 @@
 #include <sstream>
 #include <thread>
 #include <tbb/global_control.h>
+#include <fcntl.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <tbb/parallel_for.h>
 #include <unistd.h>
 
 #include <fstream>
 
 #include "batch/batch_runner.hpp"
 #include "batch/case_runner.hpp"
+#include "batch/lane_packs.hpp"
+#include "sweeps/variant_spec.hpp"
 #include "cli/commands.hpp"
 #include "core/lanes/atmospheric_pack.hpp"
 #include "core/scenario/run.hpp"
@@ -215,7 +221,125 @@ Measurement batch_mc(const reference::Catalog& catalog, const fs::path& data, in
   return m;
 }
 
+// The case 9 Monte-Carlo of sweeps/examples/atmos-09-mc.toml with `samples`.
+std::string case9_mc_spec(long samples) {
+  std::ostringstream t;
+  t << "name = \"bench-store\"\ncases = [\"atmos-09\"]\n[grid]\nintegrator = [\"rk4\"]\nstep_s = [0.01]\n"
+    << "[monte_carlo]\nsamples = " << samples << "\nseed = 20150918\n"
+    << "[[monte_carlo.dispersion]]\nparameter = \"initial.velocity_ned_ft_s.E\"\ndistribution = \"normal\"\nsigma = 10.0\n"
+    << "[[monte_carlo.dispersion]]\nparameter = \"initial.velocity_ned_ft_s.D\"\ndistribution = \"normal\"\nsigma = 10.0\n"
+    << "[[monte_carlo.dispersion]]\nparameter = \"initial.euler_deg.yaw\"\ndistribution = \"uniform\"\nlow = -2.0\nhigh = 2.0\n";
+  return t.str();
+}
+
+struct StoreMeasurement {
+  long samples = 0;
+  double lanes_alone_s = 0, variants_s = 0, summaries_s = 0, assembly_s = 0, end_to_end_s = 0;
+  double peak_mb = 0, store_mb = 0;
+};
+
+// The variants of the spec through the lane packs alone (batch/lane_packs.hpp),
+// results dropped: what the physics costs without any store.
+double lanes_alone_s(const sweeps::VariantSpec& spec, const reference::Catalog& catalog, const fs::path& data,
+                     int threads) {
+  const std::vector<sweeps::Variant> variants = sweeps::expand(spec);
+  std::vector<std::size_t> all(variants.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
+  const auto units = batch::plan_work_units(variants, all, catalog, lanes::default_lanes());
+  const auto t0 = std::chrono::steady_clock::now();
+  tbb::parallel_for(std::size_t{0}, units.size(), [&](std::size_t u) {
+    if (units[u].size() > 1 && batch::run_lane_pack(spec, variants, units[u], catalog, data)) return;
+    for (std::size_t i : units[u]) {
+      auto [s, rs] = sweeps::materialize(spec, variants[i], catalog.find(variants[i].case_id), data);
+      batch::run_alone(s, rs, data, true);
+    }
+  });
+  return seconds_since(t0);
+}
+
+// `sixdof mc` of the spec in a child process: its wall time, phases (from
+// its report line), peak resident memory (wait4) and store size.
+StoreMeasurement store_run(const CommonOptions& opt, const fs::path& data, const fs::path& dir, long samples,
+                           int threads) {
+  StoreMeasurement m;
+  m.samples = samples;
+  const fs::path spec = dir / ("mc" + std::to_string(samples) + ".toml"), store = dir / ("mc" + std::to_string(samples) + ".h5"),
+                 out = dir / "out.txt";
+  { std::ofstream(spec) << case9_mc_spec(samples); }
+  std::vector<std::string> args{"/proc/self/exe", "mc", spec.string(), "-o", store.string(), "--threads",
+                                std::to_string(threads), "-q", "--force", "--data", data.string()};
+  if (opt.cases_dir) {
+    args.push_back("--cases");
+    args.push_back(*opt.cases_dir);
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const pid_t pid = ::fork();
+  if (pid < 0) throw std::runtime_error("bench: fork failed");
+  if (pid == 0) {
+    const int fd = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd >= 0) ::dup2(fd, 1);
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    ::execv("/proc/self/exe", argv.data());
+    ::_exit(127);
+  }
+  int status = 0;
+  struct rusage ru {};
+  ::wait4(pid, &status, 0, &ru);
+  m.end_to_end_s = seconds_since(t0);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw std::runtime_error("bench: sixdof mc of " + spec.string() + " failed (see " + out.string() + ")");
+  m.peak_mb = static_cast<double>(ru.ru_maxrss) / 1024.0;
+  m.store_mb = static_cast<double>(fs::file_size(store)) / 1e6;
+  std::ifstream in(out);
+  const std::string line((std::istreambuf_iterator<char>(in)), {});
+  const auto at = line.find("(variants ");
+  if (at != std::string::npos)
+    std::sscanf(line.c_str() + at, "(variants %lf s, statistics and summaries %lf s, store assembly %lf s)", &m.variants_s,
+                &m.summaries_s, &m.assembly_s);
+  return m;
+}
+
 }  // namespace
+
+int cmd_bench_store(const CommonOptions& opt, bool json) {
+  const reference::Catalog catalog = load_catalog(opt);
+  const fs::path data = reference::resolve_data_dir(opt.data_dir, SIXDOF_DEFAULT_DATA_DIR);
+  const int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const fs::path dir = fs::temp_directory_path() / ("sixdof_bench_store_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::vector<StoreMeasurement> ms;
+  for (long n : {1000L, 10000L}) {
+    StoreMeasurement m = store_run(opt, data, dir, n, threads);
+    std::ofstream(dir / "lanes.toml") << case9_mc_spec(n);
+    m.lanes_alone_s = lanes_alone_s(sweeps::read_variant_spec(dir / "lanes.toml", catalog, data), catalog, data, threads);
+    ms.push_back(m);
+  }
+  fs::remove_all(dir);
+  char host[256] = {};
+  gethostname(host, sizeof host - 1);
+  if (json) {
+    std::cout << "{\"host\": \"" << host << "\", \"threads\": " << threads << ", \"store\": [";
+    for (std::size_t i = 0; i < ms.size(); ++i)
+      std::cout << (i ? ", " : "") << "{\"samples\": " << ms[i].samples << ", \"lanes_alone_s\": " << ms[i].lanes_alone_s
+                << ", \"variants_s\": " << ms[i].variants_s << ", \"summaries_s\": " << ms[i].summaries_s
+                << ", \"assembly_s\": " << ms[i].assembly_s << ", \"end_to_end_s\": " << ms[i].end_to_end_s
+                << ", \"peak_mb\": " << ms[i].peak_mb << ", \"store_mb\": " << ms[i].store_mb << "}";
+    std::cout << "]}\n";
+    return 0;
+  }
+  std::cout << "host " << host << ", " << threads << " threads: case 9 Monte-Carlo (sweeps/examples/atmos-09-mc.toml)\n"
+            << "samples  lanes alone  variants+journal  statistics+summaries  assembly  end to end  (x lanes)  peak MB  store MB\n";
+  for (const StoreMeasurement& m : ms)
+    std::cout << std::setw(7) << m.samples << std::fixed << std::setprecision(2) << std::setw(11) << m.lanes_alone_s
+              << " s" << std::setw(16) << m.variants_s << " s" << std::setw(20) << m.summaries_s << " s" << std::setw(8)
+              << m.assembly_s << " s" << std::setw(10) << m.end_to_end_s << " s" << std::setw(9)
+              << m.end_to_end_s / m.lanes_alone_s << "x" << std::setprecision(0) << std::setw(9) << m.peak_mb
+              << std::setw(10) << m.store_mb << "\n";
+  return 0;
+}
 
 int cmd_bench(const CommonOptions& opt, bool json, bool with_mc10k) {
   const reference::Catalog catalog = load_catalog(opt);

@@ -99,6 +99,7 @@ struct ReportCommandOptions {
 };
 int cmd_report(const CommonOptions& opt, const ReportCommandOptions& r);
 // The standard performance workloads; --mc10k adds the 10,000-sample Monte-Carlo.
+int cmd_bench_store(const CommonOptions& opt, bool json);
 int cmd_bench(const CommonOptions& opt, bool json, bool with_mc10k);
 
 }  // namespace sixdof::cli

@@ -149,6 +149,10 @@ int main(int argc, char** argv) {
                                             "  example: sixdof bench --json");
   bench->add_flag("--json", bench_json, "print JSON");
   bench->add_flag("--mc10k", bench_mc10k, "also the 10,000-sample Monte-Carlo of case 9 (about a minute)");
+  bool bench_store = false;
+  bench->add_flag("--store", bench_store,
+                  "only the store benchmark: the case 9 Monte-Carlo at 1,000 and 10,000 samples, lane steps alone "
+                  "against end to end by phase, peak memory, bytes on disk");
   add_common(bench, false);
 
   std::vector<std::string> explain_ids;
@@ -201,7 +205,7 @@ int main(int argc, char** argv) {
       return cmd_batch(opt, b);
     }
     if (*exp) return cmd_export(export_store, export_variant, export_out);
-    if (*bench) return cmd_bench(opt, bench_json, bench_mc10k);
+    if (*bench) return bench_store ? cmd_bench_store(opt, bench_json) : cmd_bench(opt, bench_json, bench_mc10k);
     if (*explain) return cmd_explain(opt, explain_ids, explain_all, explain_out);
     if (*sens) return cmd_sensitivity(sens_opt);
     if (*report) return cmd_report(opt, report_opt);

@@ -9,9 +9,12 @@ target_compile_definitions(sixdof_tests PRIVATE
   SIXDOF_TEST_CASES_DIR="${SIXDOF_CASES_DIR}"
   SIXDOF_TEST_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures"
   SIXDOF_BINARY="$<TARGET_FILE:sixdof>")
-# tests/reliability damage stores through the HDF5 API itself.
+# tests/reliability damage stores through the HDF5 API itself; the store's
+# chunks are decoded by zlib (the decoder HDF5's deflate filter uses) as an
+# independent check of the encoder (tests/batch/test_chunk_codec.cpp).
+find_package(ZLIB REQUIRED)
 target_include_directories(sixdof_tests PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
-target_link_libraries(sixdof_tests PRIVATE ${HDF5_C_LIBRARIES} ${HDF5_LIBRARIES})
+target_link_libraries(sixdof_tests PRIVATE ${HDF5_C_LIBRARIES} ${HDF5_LIBRARIES} ZLIB::ZLIB)
 add_dependencies(sixdof_tests sixdof)  # the CLI tests run the executable
 include(GoogleTest)
 gtest_discover_tests(sixdof_tests DISCOVERY_TIMEOUT 60)

@@ -161,7 +161,7 @@ TEST(Shards, AbsorbCopiesFinishedVariantsPendingInTheStore) {
       EXPECT_NE(std::string(e.what()).find("o.rank1.h5"), std::string::npos) << e.what();
     }
   }
-  store.finalize({});
+  store.finalize(batch::RunAttributes{});
   for (int v : {0, 1, 2}) {
     const TimeHistory expect = history(v == 0 ? 10.0 : 10.0 * (v + 1));
     EXPECT_EQ(batch::read_variant_history(d / "s.h5", static_cast<std::size_t>(v)).columns, expect.columns) << v;

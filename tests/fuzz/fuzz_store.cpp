@@ -54,7 +54,7 @@ Template make_template(bool finished) {
     th.columns = {{1.0, 2.0}, {0.1, 0.2}};
     s.store_chunk(0, {{&th, batch::VariantStatus::Ok, "m"}, {&th, batch::VariantStatus::Failed, "m"},
                       {&th, batch::VariantStatus::Ok, "m"}});
-    if (finished) s.finalize({});
+    if (finished) s.finalize(batch::RunAttributes{});
   }
   return {slurp(file), finished ? std::vector<unsigned char>{} : slurp(batch::journal_path(file))};
 }
@@ -219,7 +219,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (std::size_t c : s.pending_chunks())
       s.store_chunk(c, std::vector<batch::VariantOutcome>(s.chunks()[c].variants.size(),
                                                           {&th, batch::VariantStatus::Ok, "fuzz"}));
-    s.finalize({});
+    s.finalize(batch::RunAttributes{});
   });
   // Every reader closes what it opens, on success and on error: a leaked
   // identifier keeps the file open (and its memory) for the process's life.

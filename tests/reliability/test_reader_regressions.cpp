@@ -40,7 +40,7 @@ fs::path tiny_store(const fs::path& dir) {
   for (std::size_t c = 0; c < s.chunks().size(); ++c)
     s.store_chunk(c, std::vector<batch::VariantOutcome>(s.chunks()[c].variants.size(),
                                                         batch::VariantOutcome{&th, batch::VariantStatus::Ok, "ok"}));
-  s.finalize({});
+  s.finalize(batch::RunAttributes{});
   return f;
 }
 

@@ -97,6 +97,9 @@ void select_order_statistics(std::vector<double>& x, std::size_t first, std::siz
   select_order_statistics(x, *mid + 1, last, mid + 1, t1);
 }
 
+// The record times of one signal that a statistics task holds at once.
+constexpr std::size_t kStatisticsBytes = 32u << 20;
+
 // Puts the order statistics that percentile() reads for p = 0.01, 0.5, 0.99
 // (and their upper neighbours) in their sorted positions.
 void sort_for_percentiles(std::vector<double>& x) {
@@ -253,6 +256,8 @@ BatchReport run_batch(const sweeps::VariantSpec& spec, const reference::Catalog&
     const StoreReader reader(store_file);
     if (reader.spec_toml() != spec.source_text)
       throw StoreError(store_file.string() + ": the store was made from a different spec; --resume needs the same spec file");
+    // A kill between the rename and the journal's removal leaves it behind.
+    for (const fs::path& stale : {journal_path(store_file), fs::path(store_file.string() + ".assembling")}) fs::remove(stale);
     if (missing_or_older(report.summary_csv, store_file) ||
         (!report.stats_csv.empty() && missing_or_older(report.stats_csv, store_file)))
       save_summaries(write_summaries(reader));
@@ -494,48 +499,46 @@ std::string monte_carlo_statistics_csv(const StoreReader& store, Progress* progr
     // text is put together in the fixed order case, grid, signal, time.
     std::vector<std::vector<std::string>> text(signals, std::vector<std::string>(rows_of_grid.size()));
     std::atomic<std::size_t> finished{0};
+    // Each task holds record times of one signal, time-major, at most
+    // kStatisticsBytes at once: with more samples than that holds for all
+    // times, the chunks are read once per block of times (memory bounded,
+    // time growing) rather than memory growing with the sample count.
+    const std::size_t R = d.variant_of_row.size();
+    const std::size_t block = std::clamp<std::size_t>(kStatisticsBytes / (sizeof(double) * std::max<std::size_t>(R, 1)), 1, T);
     tbb::parallel_for(std::size_t{0}, signals, [&](std::size_t k) {
-      // Time-major: the samples of one record time side by side (the store
-      // holds rows of all times; gathering across rows one time at a time
-      // would miss the cache on every value).
-      const std::size_t R = d.variant_of_row.size();
-      std::vector<double> by_time(R * T);
-      {
-        const std::vector<double> values = store.signal(id, d.layout.signals[k]);
-        constexpr std::size_t kBlock = 64;
-        for (std::size_t r0 = 0; r0 < R; r0 += kBlock)
-          for (std::size_t t0 = 0; t0 < T; t0 += kBlock)
-            for (std::size_t r = r0; r < std::min(R, r0 + kBlock); ++r)
-              for (std::size_t t = t0; t < std::min(T, t0 + kBlock); ++t) by_time[t * R + r] = values[r * T + t];
-      }
-      std::size_t g = 0;
-      for (const auto& [grid, rows] : rows_of_grid) {
-        std::string grid_text = grid;
-        std::replace(grid_text.begin(), grid_text.end(), ',', ' ');
-        std::ostringstream o;
-        o.precision(17);
-        std::vector<double> x(rows.size());
-        for (std::size_t t = 0; t < T; ++t) {
-          double sum = 0.0;
-          const double* at_t = by_time.data() + t * R;
-          for (std::size_t i = 0; i < rows.size(); ++i) {
-            x[i] = at_t[rows[i]];
-            sum += x[i];
+      std::vector<std::ostringstream> o(rows_of_grid.size());
+      for (auto& stream : o) stream.precision(17);
+      for (std::size_t t0 = 0; t0 < T; t0 += block) {
+        const std::size_t t1 = std::min(T, t0 + block);
+        const std::vector<double> by_time = store.signal_columns(id, d.layout.signals[k], t0, t1);
+        std::size_t g = 0;
+        for (const auto& [grid, rows] : rows_of_grid) {
+          std::string grid_text = grid;
+          std::replace(grid_text.begin(), grid_text.end(), ',', ' ');
+          std::vector<double> x(rows.size());
+          for (std::size_t t = t0; t < t1; ++t) {
+            double sum = 0.0;
+            const double* at_t = by_time.data() + (t - t0) * R;
+            for (std::size_t i = 0; i < rows.size(); ++i) {
+              x[i] = at_t[rows[i]];
+              sum += x[i];
+            }
+            const double n = static_cast<double>(rows.size());
+            const double mean = sum / n;
+            double ss = 0.0;
+            for (double xi : x) ss += (xi - mean) * (xi - mean);
+            // Only three order statistics are needed (and their neighbours):
+            // partial selection instead of a full sort.
+            sort_for_percentiles(x);
+            o[g] << id << "," << grid_text << "," << d.layout.signals[k] << "," << d.layout.units[k] << ","
+                 << d.layout.time_s[t] << "," << rows.size() << "," << mean << ","
+                 << (rows.size() > 1 ? std::sqrt(ss / (n - 1.0)) : 0.0) << "," << percentile(x, 0.01) << ","
+                 << percentile(x, 0.50) << "," << percentile(x, 0.99) << "\n";
           }
-          const double n = static_cast<double>(rows.size());
-          const double mean = sum / n;
-          double ss = 0.0;
-          for (double xi : x) ss += (xi - mean) * (xi - mean);
-          // Only three order statistics are needed (and their neighbours):
-          // partial selection instead of a full sort.
-          sort_for_percentiles(x);
-          o << id << "," << grid_text << "," << d.layout.signals[k] << "," << d.layout.units[k] << ","
-            << d.layout.time_s[t] << "," << rows.size() << "," << mean << ","
-            << (rows.size() > 1 ? std::sqrt(ss / (n - 1.0)) : 0.0) << "," << percentile(x, 0.01) << ","
-            << percentile(x, 0.50) << "," << percentile(x, 0.99) << "\n";
+          ++g;
         }
-        text[k][g++] = o.str();
       }
+      for (std::size_t g = 0; g < o.size(); ++g) text[k][g] = o[g].str();
       if (progress) progress->phase("statistics: signal", ++finished, signals);
     });
     for (std::size_t g = 0; g < rows_of_grid.size(); ++g)

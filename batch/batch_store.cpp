@@ -1015,6 +1015,23 @@ std::vector<double> StoreReader::signal(const std::string& case_id, const std::s
   return out;
 }
 
+std::vector<double> StoreReader::signal_columns(const std::string& case_id, const std::string& signal, std::size_t t0,
+                                                std::size_t t1) const {
+  const std::size_t b = impl_->block_or_fail(case_id), k = impl_->signal_or_fail(b, signal);
+  const std::size_t rows = impl_->view.variant_of_row[b].size(), T = impl_->view.layouts[b].time_s.size();
+  const std::size_t V = impl_->view.rows_per_chunk[b];
+  if (t0 > t1 || t1 > T)
+    impl_->api.fail("case " + case_id + ": records [" + std::to_string(t0) + ", " + std::to_string(t1) + ") of " +
+                    std::to_string(T));
+  std::vector<double> out((t1 - t0) * rows), chunk;
+  for (std::size_t ci = 0; ci * V < rows; ++ci) {
+    impl_->chunk_values(b, k, ci, chunk);
+    for (std::size_t r = ci * V; r < std::min(rows, (ci + 1) * V); ++r)
+      for (std::size_t t = t0; t < t1; ++t) out[(t - t0) * rows + r] = chunk[(r - ci * V) * T + t];
+  }
+  return out;
+}
+
 std::vector<std::vector<double>> StoreReader::column(const std::string& case_id, const std::vector<std::string>& signals,
                                                      std::size_t t) const {
   const std::size_t b = impl_->block_or_fail(case_id);

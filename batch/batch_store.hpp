@@ -185,6 +185,10 @@ class StoreReader {
   CaseRows case_rows(const std::string& case_id) const;
   // One signal of one case: [rows x T] values, row-major.
   std::vector<double> signal(const std::string& case_id, const std::string& signal) const;
+  // Record times [t0, t1) of one signal, time-major: [(t1 - t0) x rows]
+  // (what per-time statistics read; memory independent of T).
+  std::vector<double> signal_columns(const std::string& case_id, const std::string& signal, std::size_t t0,
+                                     std::size_t t1) const;
   // Record time k of each listed signal: [signal][row].
   std::vector<std::vector<double>> column(const std::string& case_id, const std::vector<std::string>& signals,
                                           std::size_t k) const;

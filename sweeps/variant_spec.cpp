@@ -8,6 +8,9 @@
 #include <mutex>
 #include <sstream>
 
+#include <unistd.h>
+
+#include "core/integrators/steppers.hpp"
 #include "core/math/units.hpp"
 #include "core/vehicle/daveml/model.hpp"
 #include "reference/catalog.hpp"
@@ -158,6 +161,26 @@ void validate(const VariantSpec& spec, const reference::Catalog& catalog, const 
   for (double v : {ec.rtol, ec.atol, ec.min_step_s, ec.max_step_s})
     if (!(v > 0.0 && std::isfinite(v))) throw SpecError("error_control values must be positive and finite");
   if (!(ec.max_step_s > ec.min_step_s)) throw SpecError("error_control.max_step_s must exceed min_step_s");
+  if (ec.rtol < kMinRelativeTolerance) {
+    std::ostringstream m;
+    m << "error_control.rtol = " << ec.rtol << " is below what doubles resolve (the limit is 100 machine epsilons, "
+      << kMinRelativeTolerance << "): an adaptive step could never meet it";
+    throw SpecError(m.str());
+  }
+  // Every variant is held in memory while the batch runs (its row, status
+  // and message: kBytesPerVariant, measured, docs/batch.md); the batch may
+  // use at most a quarter of the machine's memory for them.
+  const double variants = static_cast<double>(std::max<long>(spec.samples, 1)) * static_cast<double>(spec.cases.size()) *
+                          static_cast<double>(spec.integrators.size() * spec.steps_s.size() * spec.atmospheres.size() *
+                                              spec.gravity_directions.size() * spec.constants.size() *
+                                              spec.recording_lag_frames.size());
+  if (const double limit = max_variants_for_this_machine(); variants > limit) {
+    std::ostringstream m;
+    m.precision(3);
+    m << "the spec makes " << variants << " variants; this machine holds at most " << limit
+      << " (a quarter of its memory at " << kBytesPerVariant << " bytes a variant): split the batch";
+    throw SpecError(m.str());
+  }
   // What the grid varies away from the defaults, for the per-case check of the axes below.
   bool atmosphere_varied = false, upper_atmosphere_varied = false;
   for (const std::string& a : spec.atmospheres) {
@@ -321,6 +344,11 @@ VariantSpec read_variant_spec(const std::filesystem::path& file, const reference
     throw SpecError(file.string() + ": " + e.what());
   }
   return spec;
+}
+
+double max_variants_for_this_machine() {
+  const double bytes = static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * static_cast<double>(::sysconf(_SC_PAGE_SIZE));
+  return std::floor(0.25 * bytes / kBytesPerVariant);
 }
 
 std::vector<Variant> expand(const VariantSpec& spec) {

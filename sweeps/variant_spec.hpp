@@ -76,6 +76,13 @@ VariantSpec read_variant_spec(const std::filesystem::path& file, const reference
 // the parameter otherwise.
 void validate(const VariantSpec& spec, const reference::Catalog& catalog, const std::filesystem::path& data_dir);
 
+// Memory a batch holds per variant while it runs, whatever its histories
+// (the expanded Variant, the store's row, status and message, the summary
+// line), measured on a 1,000,000-variant case 9 Monte-Carlo (docs/batch.md).
+inline constexpr double kBytesPerVariant = 1000.0;
+// How many variants validate() accepts: a quarter of this machine's memory.
+double max_variants_for_this_machine();
+
 struct Variant {
   std::size_t index = 0;
   std::string case_id;

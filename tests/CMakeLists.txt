@@ -23,3 +23,9 @@ gtest_discover_tests(sixdof_tests DISCOVERY_TIMEOUT 60)
 # into code for other CPUs (tests/lanes/kernel_symbols.sh says why).
 add_test(NAME LaneKernelObjects.ExportOnlyTheirIsaNamespace
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lanes/kernel_symbols.sh $<TARGET_OBJECTS:sixdof_core>)
+
+# The store's layout as an analyst's h5py reads it (Debian python3-h5py; the
+# interpreter named explicitly: the python3 first on PATH may lack it).
+add_test(NAME StoreLayout.ReadWithH5py
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/batch/store_layout_h5py.py $<TARGET_FILE:sixdof>
+                 ${SIXDOF_DEFAULT_DATA_DIR} ${SIXDOF_CASES_DIR})

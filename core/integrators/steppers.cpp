@@ -1,5 +1,7 @@
 #include "core/integrators/steppers.hpp"
 
+#include <cstdio>
+
 namespace sixdof {
 
 const IntegratorInfo& integrator_info(IntegratorKind kind) {
@@ -18,6 +20,12 @@ IntegratorKind integrator_from_name(const std::string& name) {
   for (const IntegratorInfo& i : kIntegrators)
     if (name == i.name) return i.kind;
   throw std::invalid_argument("unknown integrator '" + name + "' (expected one of " + integrator_names() + ")");
+}
+
+std::string step_below_minimum_message(double step_s, double min_step_s) {
+  char text[160];
+  std::snprintf(text, sizeof text, "adaptive step %.3g s fell below the minimum %.3g s", step_s, min_step_s);
+  return text;
 }
 
 }  // namespace sixdof

@@ -176,9 +176,17 @@ struct ErrorControl {
   double max_step_s = 1.0;
 };
 
+// The smallest relative tolerance an adaptive stepper is given: below about
+// 100 machine epsilons (2.2e-14) the error estimate of a step is rounding
+// noise, so the controller cannot meet the tolerance and only shrinks the
+// step (the variant would end at min_step_s having made no progress).
+inline constexpr double kMinRelativeTolerance = 100.0 * 2.220446049250313e-16;
+
 struct StepRejectedBelowMinimum : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+// "adaptive step 3.2e-10 s fell below the minimum 1e-09 s" (%g: readable at any size).
+std::string step_below_minimum_message(double step_s, double min_step_s);
 
 // Dormand & Prince (1980) RK5(4)7M, 5th-order solution propagated:
 //  0    |
@@ -315,8 +323,7 @@ void advance_adaptive(Stepper& st, F& f, P& project, double& t, X& x, double t_e
       // Written so that a NaN proposal (a non-finite error estimate) fails
       // too; h < min would be false for it and the loop would never end.
       if (!(h >= ec.min_step_s))
-        throw StepRejectedBelowMinimum("adaptive step " + std::to_string(h) + " s fell below the minimum " +
-                                       std::to_string(ec.min_step_s) + " s");
+        throw StepRejectedBelowMinimum(step_below_minimum_message(h, ec.min_step_s));
     }
   }
 }

@@ -90,13 +90,16 @@ TEST(ReliabilityNumerical, FaultyVariantsAreStoppedNamedAndTheBatchGoesOn) {
 }
 
 TEST(ReliabilityNumerical, StepControllerFailureIsAStatusNotAHang) {
-  // Error tolerances no step can meet: the controller shrinks the step
-  // below its minimum at once and the variant fails at t = 0 with that
-  // reason; the fixed-step variant of the same batch is unaffected.
+  // A tolerance (just above the 100-epsilon floor sweeps::validate keeps)
+  // that no step above the minimum (0.009 s) can meet: the controller
+  // shrinks the step below it at once and the variant fails at t = 0 with
+  // that reason, the step in a readable form; the fixed-step variant of the
+  // same batch is unaffected. (Tolerances below the floor are refused before
+  // anything runs: StoreFaults.SampleCountsAndTolerancesBeyondTheMachineAreRefusedAtValidation.)
   const fs::path root = scratch("stepcontrol");
   write_text(root / "tight.toml",
-             "cases = [\"atmos-01\"]\n[grid]\nintegrator = [\"rk4\", \"rkf78\"]\nstep_s = [0.01]\n"
-             "[error_control]\nrtol = 1e-300\natol = 1e-300\n");
+             "cases = [\"atmos-09\"]\n[grid]\nintegrator = [\"rk4\", \"rkf78\"]\nstep_s = [0.01]\n"
+             "[error_control]\nrtol = 3e-14\natol = 1e-300\nmin_step_s = 0.009\nmax_step_s = 0.01\n");
   const Outcome o =
       run_cli("sweep " + (root / "tight.toml").string() + " -q -o " + (root / "t.h5").string() + " --data " + kData.string());
   EXPECT_EQ(o.exit_code, 1) << o.output;
@@ -104,7 +107,6 @@ TEST(ReliabilityNumerical, StepControllerFailureIsAStatusNotAHang) {
   ASSERT_EQ(vs.size(), 2u);
   EXPECT_EQ(vs[0].status, batch::VariantStatus::Ok) << vs[0].message;
   EXPECT_EQ(vs[1].status, batch::VariantStatus::Failed);
-  EXPECT_NE(vs[1].message.find("failed at t = 0 s: step controller failed: adaptive step"), std::string::npos)
-      << vs[1].message;
+  EXPECT_EQ(vs[1].message, "failed at t = 0 s: step controller failed: adaptive step 0.002 s fell below the minimum 0.009 s");
   fs::remove_all(root);
 }

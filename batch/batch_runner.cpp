@@ -37,7 +37,7 @@ namespace {
 
 VariantRow row_of(const sweeps::Variant& v) {
   return {v.case_id, v.integrator, v.step_s, v.atmosphere, v.gravity_direction, v.constants,
-          v.recording_lag_frames, v.sample, v.deltas};
+          v.recording_lag_frames, v.sample, v.deltas, {}};
 }
 
 struct Finished {
@@ -186,9 +186,25 @@ std::vector<CaseLayout> probe_layouts(const sweeps::VariantSpec& spec, const std
     // variants are stored with their status and message only, and the
     // other cases of the batch still run.
     if (!layout) layout = CaseLayout{id, {}, {}, {}};
+    if (!spec.record.empty() && !layout->signals.empty()) {
+      CaseLayout kept{id, {}, {}, {}};
+      for (const std::string& name : spec.record) {
+        const auto at = std::find(layout->signals.begin(), layout->signals.end(), name);
+        if (at == layout->signals.end()) {
+          std::string all;
+          for (const std::string& n : layout->signals) all += (all.empty() ? "" : ", ") + n;
+          throw sweeps::SpecError("record: case " + id + " records no signal '" + name + "' (it records " + all + ")");
+        }
+        kept.signals.push_back(name);
+        kept.units.push_back(layout->units[static_cast<std::size_t>(at - layout->signals.begin())]);
+      }
+      layout = std::move(kept);
+    }
     const Scenario& s = catalog.find(id);
+    layout->record_stride = sweeps::record_stride(spec, s);
     const long n = std::lround(s.duration_s / s.record_interval_s);
-    for (long k = 0; k <= n; ++k) layout->time_s.push_back(static_cast<double>(k) * s.record_interval_s);
+    for (long k = 0; k <= n; k += static_cast<long>(layout->record_stride))
+      layout->time_s.push_back(static_cast<double>(k) * s.record_interval_s);
     layouts.push_back(std::move(*layout));
   }
   return layouts;
@@ -278,8 +294,15 @@ BatchReport run_batch(const sweeps::VariantSpec& spec, const reference::Catalog&
     const std::vector<CaseLayout> layouts = probe_layouts(spec, variants, catalog, data_dir, lanes_on, probes);
     StoreHeader header{options.sixdof_version, options.git_revision, spec.name, spec.source_text, spec.seed, {}};
     for (const sweeps::Dispersion& d : spec.dispersions) header.dispersion_parameters.push_back(d.parameter);
+    std::map<std::string, std::vector<double>> nominals_of_case;
+    for (const std::string& id : spec.cases)
+      for (const sweeps::Dispersion& d : spec.dispersions)
+        nominals_of_case[id].push_back(sweeps::nominal_value(d.parameter, catalog.find(id), data_dir));
     std::vector<VariantRow> rows;
-    for (const sweeps::Variant& v : variants) rows.push_back(row_of(v));
+    for (const sweeps::Variant& v : variants) {
+      rows.push_back(row_of(v));
+      rows.back().nominals = nominals_of_case[v.case_id];
+    }
     remove_shards(store_file);
     store.emplace(BatchStore::create(store_file, header, rows, layouts));
   }

@@ -352,7 +352,8 @@ View view_of(const StoreHeader& h, const std::vector<VariantRow>& variants, std:
     std::vector<std::size_t> order(c.signals.size());
     for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
     std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return c.signals[a] < c.signals[b]; });
-    CaseLayout sorted{c.case_id, {}, {}, std::move(c.time_s)};
+    CaseLayout sorted{c.case_id, {}, {}, std::move(c.time_s), c.record_stride};
+    if (sorted.record_stride == 0) throw StoreError("case " + c.case_id + ": record stride 0");
     for (std::size_t k : order) {
       if (!sorted.signals.empty() && sorted.signals.back() == c.signals[k])
         throw StoreError("case " + c.case_id + ": signal " + c.signals[k] + " twice");
@@ -430,11 +431,15 @@ void write_layout(const Api& api, hid_t fid, const View& v, std::uint64_t comple
     if (n) api.ok(H5Dwrite(d.get(), t.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, status.data()), "writing status");
   }
   write_strings(api, vg.get(), "message", v.message);
-  Id disp = api.group(vg.get(), "dispersed");
+  Id disp = api.group(vg.get(), "dispersed"), nominal = api.group(vg.get(), "nominal");
   for (std::size_t j = 0; j < v.header.dispersion_parameters.size(); ++j) {
-    std::vector<double> delta(n);
-    for (std::size_t i = 0; i < n; ++i) delta[i] = v.rows[i].deltas.at(j);
+    std::vector<double> delta(n), value(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      delta[i] = v.rows[i].deltas.at(j);
+      value[i] = j < v.rows[i].nominals.size() ? v.rows[i].nominals[j] : std::nan("");
+    }
     write_numbers(api, disp.get(), v.header.dispersion_parameters[j], H5T_NATIVE_DOUBLE, delta);
+    write_numbers(api, nominal.get(), v.header.dispersion_parameters[j], H5T_NATIVE_DOUBLE, value);
   }
 
   Id cg = api.group(results.get(), "cases");
@@ -453,6 +458,7 @@ void write_layout(const Api& api, hid_t fid, const View& v, std::uint64_t comple
     api.ok(H5DSset_scale(variant.get(), "variant"), "making variant a dimension scale");
     write_number_attribute(api, g.get(), "rows_per_chunk", H5T_NATIVE_UINT64,
                            static_cast<std::uint64_t>(v.rows_per_chunk[b]));
+    write_number_attribute(api, g.get(), "record_stride", H5T_NATIVE_UINT64, static_cast<std::uint64_t>(c.record_stride));
     Id sg = api.group(g.get(), "signals");
     const hsize_t rows = v.variant_of_row[b].size(), times = c.time_s.size();
     const hsize_t chunk[2] = {static_cast<hsize_t>(v.rows_per_chunk[b]), std::max<hsize_t>(times, 1)};
@@ -496,23 +502,31 @@ View read_view(const Api& api, hid_t fid) {
   v.status = read_statuses(api, vg.get());
   Id dg = api.open_group(vg.get(), "dispersed");
   v.header.dispersion_parameters = link_names(api, dg.get());
-  std::vector<std::vector<double>> deltas;
-  for (const std::string& p : v.header.dispersion_parameters)
+  std::vector<std::vector<double>> deltas, nominals;
+  Id ng = api.open_group(vg.get(), "nominal");
+  for (const std::string& p : v.header.dispersion_parameters) {
     deltas.push_back(read_numbers<double>(api, dg.get(), p, H5T_NATIVE_DOUBLE));
+    nominals.push_back(read_numbers<double>(api, ng.get(), p, H5T_NATIVE_DOUBLE));
+  }
   const std::size_t n = cases.size();
   bool same = integ.size() == n && atm.size() == n && grav.size() == n && cons.size() == n && v.message.size() == n &&
               step.size() == n && lag.size() == n && sample.size() == n && row.size() == n && v.status.size() == n;
   for (const auto& d : deltas) same = same && d.size() == n;
+  for (const auto& d : nominals) same = same && d.size() == n;
   if (!same) api.fail("results/variants: the per-variant datasets differ in length");
   for (std::size_t i = 0; i < n; ++i) {
-    v.rows.push_back({cases[i], integ[i], step[i], atm[i], grav[i], cons[i], lag[i], sample[i], {}});
+    v.rows.push_back({cases[i], integ[i], step[i], atm[i], grav[i], cons[i], lag[i], sample[i], {}, {}});
     for (const auto& d : deltas) v.rows.back().deltas.push_back(d[i]);
+    for (const auto& d : nominals) v.rows.back().nominals.push_back(d[i]);
   }
 
   Id cg = api.open_group(fid, "results/cases");
   for (const std::string& c : link_names(api, cg.get())) {
     Id g = api.open_group(cg.get(), c);
-    CaseLayout layout{c, {}, {}, read_numbers<double>(api, g.get(), "time", H5T_NATIVE_DOUBLE)};
+    CaseLayout layout{c, {}, {}, read_numbers<double>(api, g.get(), "time", H5T_NATIVE_DOUBLE),
+                      static_cast<std::size_t>(
+                          read_number_attribute<std::uint64_t>(api, g.get(), "record_stride", H5T_NATIVE_UINT64))};
+    if (layout.record_stride == 0) api.fail("case " + c + ": record_stride 0");
     std::vector<std::int64_t> members = read_numbers<std::int64_t>(api, g.get(), "variant", H5T_NATIVE_INT64);
     for (std::int64_t m : members)
       if (m < 0 || static_cast<std::size_t>(m) >= n)
@@ -767,7 +781,8 @@ std::vector<unsigned char> BatchStore::encode_chunk(std::size_t chunk, const std
       const long col = h ? h->find(layout.signals[k]) : -1;
       if (col < 0) continue;
       const auto& x = h->columns[static_cast<std::size_t>(col)];
-      std::copy_n(x.begin(), std::min(x.size(), T), values.begin() + static_cast<long>(j * T));
+      const std::size_t stride = layout.record_stride;
+      for (std::size_t t = 0; t < T && t * stride < x.size(); ++t) values[j * T + t] = x[t * stride];
     }
     rec.signal_chunks.push_back(codec::shuffle_deflate(values.data(), values.size()));
   }

@@ -6,7 +6,8 @@
 //                             atmosphere, gravity_direction, constants,
 //                             recording_lag_frames, sample, row, status (enum
 //                             pending/ok/failed), message (UTF-8);
-//                             dispersed/<parameter> (the delta)
+//                             dispersed/<parameter> (the delta),
+//                             nominal/<parameter> (what it is added to)
 //   /results/cases/<id>/      time [T] and variant [n] (dimension scales),
 //                             signals/<name> [n x T] with units, chunked by
 //                             rows (all T of a few variants per chunk),
@@ -54,13 +55,17 @@ struct VariantRow {
   std::string constants;
   std::int32_t recording_lag_frames = 0;
   std::int64_t sample = -1;
-  std::vector<double> deltas;  // one per dispersion parameter
+  std::vector<double> deltas;    // one per dispersion parameter
+  std::vector<double> nominals;  // the value each delta is added to (NaN: none)
 };
 
 struct CaseLayout {
   std::string case_id;
   std::vector<std::string> signals, units;
   std::vector<double> time_s;
+  // Stored record t is the history's record t x record_stride (a spec's
+  // record_interval_s); signals not listed are not stored.
+  std::size_t record_stride = 1;
 };
 
 struct StoreHeader {

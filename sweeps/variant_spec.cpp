@@ -197,6 +197,21 @@ void validate(const VariantSpec& spec, const reference::Catalog& catalog, const 
   for (const std::string& c : spec.constants) parse_constants_set(c);
   for (int lag : spec.recording_lag_frames)
     if (lag < 0) throw SpecError("recording_lag_frames must be >= 0");
+  if (spec.record_interval_s != 0.0) {
+    if (!(spec.record_interval_s > 0.0 && std::isfinite(spec.record_interval_s)))
+      throw SpecError("record_interval_s must be positive");
+    for (const std::string& id : spec.cases)
+      if (record_stride(spec, catalog.find(id)) == 0) {
+        std::ostringstream m;
+        m << "record_interval_s = " << spec.record_interval_s << " is not a whole multiple of case " << id
+          << "'s record interval " << catalog.find(id).record_interval_s << " s";
+        throw SpecError(m.str());
+      }
+  }
+  for (std::size_t i = 0; i < spec.record.size(); ++i)
+    if (std::find(spec.record.begin(), spec.record.begin() + static_cast<long>(i), spec.record[i]) !=
+        spec.record.begin() + static_cast<long>(i))
+      throw SpecError("record: signal " + spec.record[i] + " named twice");
   if (spec.samples < 0) throw SpecError("monte_carlo.samples must be >= 0");
   if (spec.samples > 0 && spec.dispersions.empty()) throw SpecError("monte_carlo.samples > 0 but no dispersion");
   // Every axis and every dispersion means something for every case it reaches.
@@ -253,8 +268,13 @@ VariantSpec read_variant_spec(const std::filesystem::path& file, const reference
   }
   const ScenarioReader r(file, root);
   try {
-    r.only_keys(root, {"name", "cases", "grid", "error_control", "monte_carlo", "stop_outside_tables"}, "");
+    r.only_keys(root,
+                {"name", "cases", "grid", "error_control", "monte_carlo", "stop_outside_tables", "record",
+                 "record_interval_s"},
+                "");
     if (root.get("stop_outside_tables")) spec.stop_outside_tables = r.boolean(root, "stop_outside_tables", "stop_outside_tables");
+    spec.record = string_list(r, root, "record", "record", {});
+    if (root.get("record_interval_s")) spec.record_interval_s = r.number(root, "record_interval_s", "record_interval_s");
     spec.name = root.get("name") ? r.string(root, "name", "name") : file.stem().string();
     const toml::node* cases = root.get("cases");
     if (!cases) r.fail(&root, "missing key 'cases' (a list of case ids, or \"all\")");
@@ -346,6 +366,14 @@ VariantSpec read_variant_spec(const std::filesystem::path& file, const reference
   return spec;
 }
 
+std::size_t record_stride(const VariantSpec& spec, const Scenario& s) {
+  if (spec.record_interval_s == 0.0) return 1;
+  const double ratio = spec.record_interval_s / s.record_interval_s;
+  const double whole = std::round(ratio);
+  // Within rounding of the two decimal intervals (e.g. 0.3 / 0.1).
+  return whole >= 1.0 && std::abs(ratio - whole) <= 1e-9 * whole ? static_cast<std::size_t>(whole) : 0;
+}
+
 double max_variants_for_this_machine() {
   const double bytes = static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * static_cast<double>(::sysconf(_SC_PAGE_SIZE));
   return std::floor(0.25 * bytes / kBytesPerVariant);
@@ -433,6 +461,21 @@ std::pair<Scenario, RunSettings> materialize(const VariantSpec& spec, const Vari
                              model_constant(data_dir / "models" / model_file(s, c->role), c->var_id, overrides) + delta);
   }
   return {std::move(s), rs};
+}
+
+double nominal_value(const std::string& parameter, const Scenario& nominal, const std::filesystem::path& data_dir) {
+  if (const auto c = model_constant_of(parameter)) {
+    const auto& overrides = nominal.overrides.of(c->role);
+    const auto it = std::find_if(overrides.begin(), overrides.end(), [&](const auto& o) { return o.first == c->var_id; });
+    if (it != overrides.end()) return it->second;
+    try {
+      return model_constant(data_dir / "models" / model_file(nominal, c->role), c->var_id, overrides);
+    } catch (const std::exception&) {
+      return std::nan("");
+    }
+  }
+  const ScenarioParameter* p = reference::find_parameter(nominal, parameter);
+  return p && p->present ? p->nominal : std::nan("");
 }
 
 std::vector<std::string> beyond_initial_state(const VariantSpec& spec, const Variant& v) {

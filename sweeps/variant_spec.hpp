@@ -58,6 +58,11 @@ struct VariantSpec {
   ErrorControl error_control;
   // Top-level `stop_outside_tables = true`: RunSettings::stop_outside_tables for every variant.
   bool stop_outside_tables = false;
+  // Top-level `record = [signal names]` and `record_interval_s`: what the
+  // store keeps of each variant (empty / 0: every signal at the case's own
+  // record interval). The interval must be a whole multiple of each case's.
+  std::vector<std::string> record;
+  double record_interval_s = 0.0;
   // Monte-Carlo: samples = 0 means no dispersion (one run per grid point).
   long samples = 0;
   std::uint64_t seed = 0;
@@ -78,8 +83,13 @@ void validate(const VariantSpec& spec, const reference::Catalog& catalog, const 
 
 // Memory a batch holds per variant while it runs, whatever its histories
 // (the expanded Variant, the store's row, status and message, the summary
-// line), measured on a 1,000,000-variant case 9 Monte-Carlo (docs/batch.md).
-inline constexpr double kBytesPerVariant = 1000.0;
+// line): measured 2.0 kB from the peak memory of the case 9 Monte-Carlo at
+// 10,000 and 100,000 samples (162 and 341 MB; docs/performance.md).
+inline constexpr double kBytesPerVariant = 2000.0;
+// Records of the case between two records the store keeps (spec.record_interval_s
+// over the case's record interval); 0 when that is not a whole number.
+std::size_t record_stride(const VariantSpec& spec, const Scenario& s);
+
 // How many variants validate() accepts: a quarter of this machine's memory.
 double max_variants_for_this_machine();
 
@@ -116,6 +126,12 @@ std::pair<Scenario, RunSettings> materialize(const VariantSpec& spec, const Vari
 // (`sixdof ic`, `run --ic`) cannot carry: everything but the case's initial
 // conditions (model constants, environment, trim point, propulsion, events,
 // ...). Empty: the file reproduces the variant's run.
+// The nominal value a dispersion's delta is added to, for one case: a
+// scenario number in the case file's units, or a model constant as the case
+// uses it (its override, else the DAVE-ML file's value). NaN when the case
+// does not have it.
+double nominal_value(const std::string& parameter, const Scenario& nominal, const std::filesystem::path& data_dir);
+
 std::vector<std::string> beyond_initial_state(const VariantSpec& spec, const Variant& v);
 
 }  // namespace sixdof::sweeps

@@ -50,6 +50,9 @@ with tempfile.TemporaryDirectory() as tmp:
         assert list(v["sample"][()]) == list(range(12))
         delta = v["dispersed/initial.velocity_ned_ft_s.E"][()]
         assert delta.dtype == np.float64 and np.std(delta) > 1.0
+        # Beside each delta, what it is added to: case 9's eastward launch velocity.
+        nominal = v["nominal/initial.velocity_ned_ft_s.E"][()]
+        assert np.all(nominal == nominal[0]) and nominal[0] > 100.0, nominal
 
         c = f["results/cases/atmos-09"]
         alt = c["signals/altitudeMsl_ft"]

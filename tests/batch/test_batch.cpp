@@ -324,3 +324,52 @@ TEST(Batch, KilledMidwayThenResumedEqualsUninterrupted) {
   EXPECT_TRUE(batch::results_equal(d / "killed.h5", d / "clean.h5", &diff)) << diff;
   fs::remove_all(d);
 }
+
+TEST(Batch, RecordOptionsKeepTheNamedSignalsAtTheCoarserInterval) {
+  const fs::path d = temp_dir("record");
+  const std::string base = std::string(kMcSpec).replace(std::string(kMcSpec).find("SAMPLES"), 7, "12");
+  const fs::path full = write_file(d, "full.toml", base);
+  const fs::path thin =
+      write_file(d, "thin.toml", "record = [\"mach\", \"altitudeMsl_ft\"]\nrecord_interval_s = 0.5\n" + base);
+  batch::run_batch(sweeps::read_variant_spec(full, catalog(), SIXDOF_TEST_DATA_DIR), catalog(), SIXDOF_TEST_DATA_DIR,
+                   d / "full.h5", quiet(2));
+  batch::run_batch(sweeps::read_variant_spec(thin, catalog(), SIXDOF_TEST_DATA_DIR), catalog(), SIXDOF_TEST_DATA_DIR,
+                   d / "thin.h5", quiet(2));
+  const batch::CaseData a = batch::read_case_data(d / "full.h5", "atmos-09"), b = batch::read_case_data(d / "thin.h5", "atmos-09");
+  EXPECT_EQ(b.layout.signals, (std::vector<std::string>{"altitudeMsl_ft", "mach"}));  // the store's name order
+  const std::size_t Ta = a.layout.time_s.size(), Tb = b.layout.time_s.size();
+  ASSERT_EQ(Tb, (Ta - 1) / 5 + 1);  // case 9 records every 0.1 s
+  for (std::size_t t = 0; t < Tb; ++t) ASSERT_EQ(b.layout.time_s[t], a.layout.time_s[5 * t]);
+  ASSERT_EQ(a.variant_of_row, b.variant_of_row);
+  for (std::size_t kb = 0; kb < 2; ++kb) {
+    const auto ka = static_cast<std::size_t>(
+        std::find(a.layout.signals.begin(), a.layout.signals.end(), b.layout.signals[kb]) - a.layout.signals.begin());
+    for (std::size_t row = 0; row < a.variant_of_row.size(); ++row)
+      for (std::size_t t = 0; t < Tb; ++t)
+        ASSERT_EQ(b.values[kb][row * Tb + t], a.values[ka][row * Ta + 5 * t]) << b.layout.signals[kb] << " row " << row;
+  }
+  // 2 of 37 signals at a fifth of the records: 1/92 of the data; the file also
+  // holds the variant table and the layout, the same in both.
+  EXPECT_LT(fs::file_size(d / "thin.h5") * 10, fs::file_size(d / "full.h5"));
+  // An interval that is not a whole number of the case's, a signal the case does not record.
+  const fs::path odd = write_file(d, "odd.toml", "record_interval_s = 0.25\n" + base);
+  EXPECT_THROW(
+      try { sweeps::read_variant_spec(odd, catalog(), SIXDOF_TEST_DATA_DIR); } catch (const sweeps::SpecError& e) {
+        EXPECT_NE(std::string(e.what()).find("record_interval_s = 0.25 is not a whole multiple of case atmos-09's record interval 0.1 s"),
+                  std::string::npos) << e.what();
+        throw;
+      },
+      sweeps::SpecError);
+  const fs::path unknown = write_file(d, "unknown.toml", "record = [\"machh\"]\n" + base);
+  EXPECT_THROW(
+      try {
+        batch::run_batch(sweeps::read_variant_spec(unknown, catalog(), SIXDOF_TEST_DATA_DIR), catalog(), SIXDOF_TEST_DATA_DIR,
+                         d / "unknown.h5", quiet(2));
+      } catch (const sweeps::SpecError& e) {
+        EXPECT_NE(std::string(e.what()).find("record: case atmos-09 records no signal 'machh' (it records "), std::string::npos)
+            << e.what();
+        throw;
+      },
+      sweeps::SpecError);
+  fs::remove_all(d);
+}

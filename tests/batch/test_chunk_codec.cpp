@@ -33,7 +33,7 @@ std::vector<double> zlib_decode(const std::vector<unsigned char>& bytes, std::si
 }
 
 bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
 }
 
 // Chunks of the kinds a store holds: a smooth trajectory with noisy low

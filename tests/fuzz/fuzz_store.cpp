@@ -42,7 +42,7 @@ Template make_template(bool finished) {
   batch::StoreHeader h{"0", "fuzz", "fuzz", kSpec, 1, {"aero.CD"}};
   std::vector<batch::VariantRow> rows;
   for (int i = 0; i < 5; ++i)
-    rows.push_back({i < 3 ? "c1" : "c2", "rk4", 0.01, "equations", "full", "si", 0, i, {0.1 * i}});
+    rows.push_back({i < 3 ? "c1" : "c2", "rk4", 0.01, "equations", "full", "si", 0, i, {0.1 * i}, {1.0}});
   std::vector<batch::CaseLayout> cases{{"c1", {"altitudeMsl_ft", "mach"}, {"ft", "nd"}, {0.0, 1.0, 2.0}},
                                        {"c2", {"altitudeMsl_ft"}, {"ft"}, {0.0, 0.5}}};
   {

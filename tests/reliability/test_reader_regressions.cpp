@@ -28,8 +28,8 @@ using sixdof::test::catalog;
 fs::path tiny_store(const fs::path& dir) {
   const fs::path f = dir / "tiny.h5";
   batch::StoreHeader h{"0", "test", "tiny", "cases = [\"c\"]\n", 1, {}};
-  std::vector<batch::VariantRow> rows{{"c", "rk4", 0.01, "equations", "full", "si", 0, -1, {}},
-                                      {"c", "euler", 0.01, "equations", "full", "si", 0, -1, {}}};
+  std::vector<batch::VariantRow> rows{{"c", "rk4", 0.01, "equations", "full", "si", 0, -1, {}, {}},
+                                      {"c", "euler", 0.01, "equations", "full", "si", 0, -1, {}, {}}};
   std::vector<batch::CaseLayout> cases{{"c", {"altitudeMsl_ft"}, {"ft"}, {0.0, 1.0}}};
   batch::BatchStore s = batch::BatchStore::create(f, h, rows, cases);
   TimeHistory th;

@@ -10,12 +10,11 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <fstream>
-#include <future>
 #include <cstring>
+#include <future>
 #include <map>
-#include <set>
 #include <memory>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -24,6 +23,7 @@
 #include "batch/lane_packs.hpp"
 #include "batch/progress.hpp"
 #include "batch/shards.hpp"
+#include "batch/statistics.hpp"
 #include "batch/store_lock.hpp"
 #include "core/scenario/run.hpp"
 #include "outputs/nesc_csv_writer.hpp"
@@ -82,47 +82,8 @@ std::string grid_key(const VariantRow& r) {
   return o.str();
 }
 
-// Places the order statistics at positions `targets` (sorted, in [first,
-// last)) where a full sort would put them: select the middle target, then
-// each side's targets in its side only (O(n log k) rather than O(n k)); a
-// target at the start of its range is the range's minimum (one pass).
-void select_order_statistics(std::vector<double>& x, std::size_t first, std::size_t last, const std::size_t* t0,
-                             const std::size_t* t1) {
-  if (t0 == t1 || first >= last) return;
-  const std::size_t* mid = t0 + (t1 - t0) / 2;
-  const auto at = [&](std::size_t k) { return x.begin() + static_cast<long>(k); };
-  if (*mid == first) std::iter_swap(at(first), std::min_element(at(first), at(last)));
-  else std::nth_element(at(first), at(*mid), at(last));
-  select_order_statistics(x, first, *mid, t0, mid);
-  select_order_statistics(x, *mid + 1, last, mid + 1, t1);
-}
-
 // The record times of one signal that a statistics task holds at once.
 constexpr std::size_t kStatisticsBytes = 32u << 20;
-
-// Puts the order statistics that percentile() reads for p = 0.01, 0.5, 0.99
-// (and their upper neighbours) in their sorted positions.
-void sort_for_percentiles(std::vector<double>& x) {
-  if (x.size() < 2) return;
-  std::vector<std::size_t> wanted;
-  for (double p : {0.01, 0.5, 0.99}) {
-    const auto lo = static_cast<std::size_t>(std::floor((static_cast<double>(x.size()) - 1.0) * p));
-    wanted.push_back(lo);
-    if (lo + 1 < x.size()) wanted.push_back(lo + 1);
-  }
-  std::sort(wanted.begin(), wanted.end());
-  wanted.erase(std::unique(wanted.begin(), wanted.end()), wanted.end());
-  select_order_statistics(x, 0, x.size(), wanted.data(), wanted.data() + wanted.size());
-}
-
-// Percentile by linear interpolation between order statistics (Hyndman & Fan type 7).
-double percentile(std::vector<double>& sorted, double p) {
-  if (sorted.empty()) return std::nan("");
-  const double h = (static_cast<double>(sorted.size()) - 1.0) * p;
-  const auto lo = static_cast<std::size_t>(std::floor(h));
-  const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
-  return sorted[lo] + (h - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
-}
 
 // The store's directory must exist and be writable before any variant runs.
 void check_store_path(const fs::path& store_file) {
@@ -267,8 +228,8 @@ BatchReport run_batch(const sweeps::VariantSpec& spec, const reference::Catalog&
   std::map<std::size_t, RunResult> probes;
   if (options.resume && fs::exists(store_file) && BatchStore::is_complete(store_file)) {
     // Finished: only the summaries may be missing (a kill or a full disk
-    // after the store was renamed into place). Regenerated when missing or
-    // older than the store; either way they are then checked to be there.
+    // after the store was renamed into place): regenerated when missing or
+    // older than the store.
     const StoreReader reader(store_file);
     if (reader.spec_toml() != spec.source_text)
       throw StoreError(store_file.string() + ": the store was made from a different spec; --resume needs the same spec file");
@@ -540,23 +501,12 @@ std::string monte_carlo_statistics_csv(const StoreReader& store, Progress* progr
           std::replace(grid_text.begin(), grid_text.end(), ',', ' ');
           std::vector<double> x(rows.size());
           for (std::size_t t = t0; t < t1; ++t) {
-            double sum = 0.0;
             const double* at_t = by_time.data() + (t - t0) * R;
-            for (std::size_t i = 0; i < rows.size(); ++i) {
-              x[i] = at_t[rows[i]];
-              sum += x[i];
-            }
-            const double n = static_cast<double>(rows.size());
-            const double mean = sum / n;
-            double ss = 0.0;
-            for (double xi : x) ss += (xi - mean) * (xi - mean);
-            // Only three order statistics are needed (and their neighbours):
-            // partial selection instead of a full sort.
-            sort_for_percentiles(x);
+            for (std::size_t i = 0; i < rows.size(); ++i) x[i] = at_t[rows[i]];
+            const SampleStatistics st = sample_statistics(x);
             o[g] << id << "," << grid_text << "," << d.layout.signals[k] << "," << d.layout.units[k] << ","
-                 << d.layout.time_s[t] << "," << rows.size() << "," << mean << ","
-                 << (rows.size() > 1 ? std::sqrt(ss / (n - 1.0)) : 0.0) << "," << percentile(x, 0.01) << ","
-                 << percentile(x, 0.50) << "," << percentile(x, 0.99) << "\n";
+                 << d.layout.time_s[t] << "," << rows.size() << "," << st.mean << "," << st.std << ","
+                 << st.p01_p50_p99[0] << "," << st.p01_p50_p99[1] << "," << st.p01_p50_p99[2] << "\n";
           }
           ++g;
         }

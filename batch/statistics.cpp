@@ -76,6 +76,10 @@ SampleStatistics sample_statistics(std::vector<double>& x) {
   // every value of a lower bin is <= every value of a higher one.
   constexpr std::size_t kBins = 1024;
   const double scale = static_cast<double>(kBins) / (hi - lo);
+  if (!std::isfinite(scale)) {  // a range so small (subnormal) that the bins do not resolve it
+    s.p01_p50_p99 = interpolate(by_nth_element(x, ranks), n);
+    return s;
+  }
   auto bin = [&](double v) { return std::min(kBins - 1, static_cast<std::size_t>((v - lo) * scale)); };
   std::array<std::uint32_t, kBins> count{};
   for (double v : x) ++count[bin(v)];

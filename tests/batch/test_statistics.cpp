@@ -53,6 +53,8 @@ TEST(SampleStatistics, EqualsSortAndInterpolateBitForBit) {
     }
     for (auto* v : {&spread, &clustered, &ties, &constant}) sets.push_back(*v);
   }
+  // A range of a few subnormals: too small for the bins to resolve.
+  sets.push_back({4.9e-324, 0.0, 9.9e-324, 4.9e-324, 1.5e-323});
   for (std::vector<double>& x : sets) {
     SCOPED_TRACE(x.size());
     const SampleStatistics want = by_definition(x);

@@ -886,6 +886,8 @@ std::size_t BatchStore::absorb(const fs::path& shard) {
     commit_chunk(pos, sj.read_raw(ref));  // the record as the rank wrote it: no decompression
     taken += ref.variants.size();
   }
+  // Durable before the caller removes the shard (a power loss then loses nothing).
+  m.journal->sync();
   return taken;
 }
 

@@ -39,17 +39,25 @@ std::vector<fs::path> find_shards(const fs::path& store_file) {
   return out;
 }
 
+namespace {
+// A shard is a store and its journal.
+void remove_shard(const fs::path& shard) {
+  fs::remove(journal_path(shard));
+  fs::remove(shard);
+}
+}  // namespace
+
 std::size_t absorb_shards(BatchStore& store, const fs::path& store_file) {
   std::size_t n = 0;
   for (const fs::path& shard : find_shards(store_file)) {
     n += store.absorb(shard);
-    fs::remove(shard);  // after absorb() has made its variants durable in the store
+    remove_shard(shard);  // after absorb() has appended its records to the store's journal
   }
   return n;
 }
 
 void remove_shards(const fs::path& store_file) {
-  for (const fs::path& shard : find_shards(store_file)) fs::remove(shard);
+  for (const fs::path& shard : find_shards(store_file)) remove_shard(shard);
 }
 
 }  // namespace sixdof::batch

@@ -146,6 +146,7 @@ TEST(Shards, AbsorbCopiesFinishedVariantsPendingInTheStore) {
   EXPECT_EQ(batch::find_shards(d / "s.h5"), std::vector<fs::path>{d / "s.rank1.h5"});
   EXPECT_EQ(batch::absorb_shards(store, d / "s.h5"), 2u);
   EXPECT_TRUE(batch::find_shards(d / "s.h5").empty());
+  EXPECT_FALSE(fs::exists(batch::journal_path(batch::shard_path(d / "s.h5", 1))));
   EXPECT_EQ(store.statuses(), (std::vector<batch::VariantStatus>{batch::VariantStatus::Ok, batch::VariantStatus::Ok,
                                                                   batch::VariantStatus::Failed,
                                                                   batch::VariantStatus::Pending}));

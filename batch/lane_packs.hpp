@@ -1,8 +1,8 @@
-// Lane packs in a batch: the pending variants that may run in lockstep on the
-// lane path (core/lanes/atmospheric_pack.hpp) are grouped into packs of W.
-// With lanes on, an eligible variant that runs alone (the remainder of a
-// group, the first variant of a case, a variant handed out singly under MPI
-// or left for --resume) goes through the same lane kernels
+// Lane packs in a batch: the variants of a store chunk (batch_store.hpp)
+// that may run in lockstep on the lane path (core/lanes/atmospheric_pack.hpp)
+// are grouped into packs of W. With lanes on, an eligible variant that runs
+// alone (the remainder of a group in its chunk, a layout probe that runs
+// alone) goes through the same lane kernels
 // (lanes::simulate_alone), so its bits are the ones a pack gives and the
 // store does not depend on the grouping (tested with results_equal). The
 // rest (adaptive integrators, aircraft, orbital and rocket cases, recording

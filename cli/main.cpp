@@ -112,7 +112,7 @@ int main(int argc, char** argv) {
     sub->add_option("spec", b.spec_file, "variant spec (TOML, docs/batch.md)");
     sub->add_option("-o,--out", b.out, "the batch store (HDF5); summaries go next to it")->required();
     sub->add_option("--threads", b.threads, "worker threads (default: all cores)");
-    sub->add_flag("--resume", b.resume, "finish an interrupted store without redoing finished variants");
+    sub->add_flag("--resume", b.resume, "finish an interrupted store (only pending variants run); on a finished one, regenerate missing summaries");
     sub->add_flag("--force", b.force, "replace an existing store of another spec, or an unfinished one (starting over)");
     sub->add_flag("--no-lanes", b.no_lanes, "run every variant alone on the scalar path (agrees with the lane path to 1e-12; for benchmarks and checks)");
     sub->add_option("--case", b.cases, "case ids (or 'all'), instead of a spec file");

@@ -481,6 +481,11 @@ std::string monte_carlo_statistics_csv(const StoreReader& store, Progress* progr
     if (rows_of_grid.empty()) continue;
     // In parallel over signals (each task holds one signal, rows x T); the
     // text is put together in the fixed order case, grid, signal, time.
+    std::vector<std::string> grid_texts;  // the grid key as one CSV field
+    for (const auto& [grid, rows] : rows_of_grid) {
+      grid_texts.push_back(grid);
+      std::replace(grid_texts.back().begin(), grid_texts.back().end(), ',', ' ');
+    }
     std::vector<std::vector<std::string>> text(signals, std::vector<std::string>(rows_of_grid.size()));
     std::atomic<std::size_t> finished{0};
     // Each task holds record times of one signal, time-major, at most
@@ -497,8 +502,7 @@ std::string monte_carlo_statistics_csv(const StoreReader& store, Progress* progr
         const std::vector<double> by_time = store.signal_columns(id, d.layout.signals[k], t0, t1);
         std::size_t g = 0;
         for (const auto& [grid, rows] : rows_of_grid) {
-          std::string grid_text = grid;
-          std::replace(grid_text.begin(), grid_text.end(), ',', ' ');
+          const std::string& grid_text = grid_texts[g];
           std::vector<double> x(rows.size());
           for (std::size_t t = t0; t < t1; ++t) {
             const double* at_t = by_time.data() + (t - t0) * R;

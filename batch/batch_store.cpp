@@ -388,7 +388,7 @@ View view_of(const StoreHeader& h, const std::vector<VariantRow>& variants, std:
 }
 
 // The layout: everything but the signal data (create() and finalize()).
-void write_layout(const Api& api, hid_t fid, const View& v, std::uint64_t complete) {
+void write_layout(const Api& api, hid_t fid, const View& v, bool complete) {
   write_string_attribute(api, fid, "format", kFormat);
   write_string_attribute(api, fid, "sixdof_version", v.header.sixdof_version);
   write_string_attribute(api, fid, "git_revision", v.header.git_revision);
@@ -715,7 +715,7 @@ BatchStore BatchStore::create(const fs::path& file, const StoreHeader& h, const 
   impl->journal.emplace(Journal::create(journal_path(file), impl->view.store_id));
   fault_point("journal-created");
   build_and_rename(impl->api, file.string() + ".creating", file,
-                   [&](hid_t fid) { write_layout(impl->api, fid, impl->view, 0); });
+                   [&](hid_t fid) { write_layout(impl->api, fid, impl->view, false); });
   impl->record_of_chunk.assign(impl->view.chunks.size(), -1);
   return BatchStore(std::move(impl));
 }
@@ -812,7 +812,7 @@ void BatchStore::finalize(const std::function<RunAttributes()>& run,
   check_room(m.file, bytes + bytes / 8);
   const fs::path assembling = m.file.string() + ".assembling";
   build_and_rename(m.api, assembling, m.file, [&](hid_t fid) {
-    write_layout(m.api, fid, m.view, 1);
+    write_layout(m.api, fid, m.view, true);
     std::size_t written = 0;
     for (std::size_t b = 0; b < m.view.layouts.size(); ++b) {
       const CaseLayout& c = m.view.layouts[b];
@@ -1051,21 +1051,8 @@ std::vector<double> StoreReader::signal_columns(const std::string& case_id, cons
 
 std::vector<std::vector<double>> StoreReader::column(const std::string& case_id, const std::vector<std::string>& signals,
                                                      std::size_t t) const {
-  const std::size_t b = impl_->block_or_fail(case_id);
-  const std::size_t rows = impl_->view.variant_of_row[b].size(), T = impl_->view.layouts[b].time_s.size();
-  const std::size_t V = impl_->view.rows_per_chunk[b];
-  if (t >= T) impl_->api.fail("case " + case_id + ": record " + std::to_string(t) + " of " + std::to_string(T));
   std::vector<std::vector<double>> out;
-  std::vector<double> chunk;
-  for (const std::string& s : signals) {
-    const std::size_t k = impl_->signal_or_fail(b, s);
-    std::vector<double> col(rows);
-    for (std::size_t ci = 0; ci * V < rows; ++ci) {
-      impl_->chunk_values(b, k, ci, chunk);
-      for (std::size_t r = ci * V; r < std::min(rows, (ci + 1) * V); ++r) col[r] = chunk[(r - ci * V) * T + t];
-    }
-    out.push_back(std::move(col));
-  }
+  for (const std::string& s : signals) out.push_back(signal_columns(case_id, s, t, t + 1));
   return out;
 }
 

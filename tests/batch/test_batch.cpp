@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <fstream>
 #include <numeric>
+#include <sstream>
 
 #include "batch/batch_runner.hpp"
 #include "batch/batch_store.hpp"
@@ -322,6 +323,39 @@ TEST(Batch, KilledMidwayThenResumedEqualsUninterrupted) {
   batch::run_batch(s, catalog(), SIXDOF_TEST_DATA_DIR, d / "clean.h5", quiet(2));
   std::string diff;
   EXPECT_TRUE(batch::results_equal(d / "killed.h5", d / "clean.h5", &diff)) << diff;
+  fs::remove_all(d);
+}
+
+// The record options on every other kind of flight (case 9 above is the
+// coefficient-aero body): the F-16, the rocket and an orbital case each
+// keep two of their signals at 5 x their record interval, bit for bit the
+// full run's values.
+TEST(Batch, RecordOptionsDoTheSameForEveryKindOfFlight) {
+  const fs::path d = temp_dir("record_kinds");
+  for (const char* id : {"atmos-13p1", "atmos-17", "orbit-07C"}) {
+    SCOPED_TRACE(id);
+    const std::string base = "name = \"record\"\ncases = [\"" + std::string(id) + "\"]\n";
+    const fs::path full = d / (std::string(id) + ".full.h5"), thin_store = d / (std::string(id) + ".thin.h5");
+    batch::run_batch(sweeps::read_variant_spec(write_file(d, "full.toml", base), catalog(), SIXDOF_TEST_DATA_DIR),
+                     catalog(), SIXDOF_TEST_DATA_DIR, full, quiet(2));
+    const batch::CaseData a = batch::read_case_data(full, id);
+    ASSERT_GE(a.layout.signals.size(), 2u);
+    const std::vector<std::string> kept{a.layout.signals.front(), a.layout.signals.back()};  // name order
+    std::ostringstream thin;
+    thin << "record = [\"" << kept[1] << "\", \"" << kept[0] << "\"]\nrecord_interval_s = "
+         << 5.0 * catalog().find(id).record_interval_s << "\n" << base;
+    batch::run_batch(sweeps::read_variant_spec(write_file(d, "thin.toml", thin.str()), catalog(), SIXDOF_TEST_DATA_DIR),
+                     catalog(), SIXDOF_TEST_DATA_DIR, thin_store, quiet(2));
+    const batch::CaseData b = batch::read_case_data(thin_store, id);
+    EXPECT_EQ(b.layout.signals, kept);
+    const std::size_t Ta = a.layout.time_s.size(), Tb = b.layout.time_s.size();
+    ASSERT_EQ(Tb, (Ta - 1) / 5 + 1);
+    for (std::size_t t = 0; t < Tb; ++t) {
+      ASSERT_EQ(b.layout.time_s[t], a.layout.time_s[5 * t]);
+      ASSERT_EQ(b.values[0][t], a.values[0][5 * t]);
+      ASSERT_EQ(b.values[1][t], a.values[a.layout.signals.size() - 1][5 * t]);
+    }
+  }
   fs::remove_all(d);
 }
 

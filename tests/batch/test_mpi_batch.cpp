@@ -20,6 +20,7 @@
 #include "reference/catalog.hpp"
 #include "sweeps/variant_spec.hpp"
 #include "tests/support/catalog.hpp"
+#include "tests/support/store.hpp"
 
 using namespace sixdof;
 namespace fs = std::filesystem;
@@ -97,12 +98,6 @@ batch::BatchOptions single_process() {
   o.threads = 2;
   o.quiet = true;
   return o;
-}
-
-std::size_t finished(const fs::path& store) {
-  std::size_t n = 0;
-  for (const auto& v : batch::read_variants(store)) n += v.status != batch::VariantStatus::Pending;
-  return n;
 }
 
 }  // namespace
@@ -226,9 +221,9 @@ TEST(MpiBatch, KilledRankLeavesItsVariantsAndResumeCompletes) {
                             " -o " + out.string() + " --threads 1 -q" + kDirs);
     ASSERT_NE(o.exit_code, 0) << "the job survived its rank 1:\n" << o.output;
     ASSERT_TRUE(fs::exists(batch::shard_path(out, 1))) << o.output;
-    const std::size_t kept = finished(batch::shard_path(out, 1));
+    const std::size_t kept = test::stored_variants(batch::shard_path(out, 1));
     EXPECT_EQ(kept, 8u);
-    const std::size_t in_store = finished(out);  // rank 0 only dispensed
+    const std::size_t in_store = test::stored_variants(out);  // rank 0 only dispensed
     ASSERT_LT(in_store + kept, 24u) << "the batch finished before rank 1 died; the test did not test";
     if (resume_under_mpi) {
       // Rank 0 absorbs the shard; three ranks share the rest.

@@ -14,6 +14,7 @@
 #include "batch/batch_store.hpp"
 #include "batch/store_lock.hpp"
 #include "tests/reliability/reliability_support.hpp"
+#include "tests/support/store.hpp"
 
 using namespace sixdof;
 using namespace sixdof::reliability;
@@ -52,12 +53,6 @@ void expect_equal_to_clean(const fs::path& out, const fs::path& clean) {
   expect_no_leftovers(out);
 }
 
-std::size_t stored(const fs::path& store) {
-  std::size_t n = 0;
-  for (const auto& v : batch::read_variants(store)) n += v.status != batch::VariantStatus::Pending;
-  return n;
-}
-
 }  // namespace
 
 TEST(StoreFaults, KilledAtEveryPointOfTheWriteProtocolThenResumedEqualsUninterrupted) {
@@ -88,7 +83,7 @@ TEST(StoreFaults, KilledAtEveryPointOfTheWriteProtocolThenResumedEqualsUninterru
     } else {
       // The killed store opens and holds exactly what its journal says, messages included.
       const auto variants = batch::read_variants(out);
-      const std::size_t n = stored(out);
+      const std::size_t n = test::stored_variants(out);
       EXPECT_GE(n, p.stored_at_least);
       EXPECT_LE(n, p.stored_at_most);
       for (const auto& v : variants)
@@ -138,7 +133,7 @@ TEST(StoreFaults, AStoreOfAnotherSpecOrAnUnfinishedRunIsNotReplacedWithoutForce)
   expect_one_clear_error(run_cli(mc(d / "a.toml", d / "u.h5")), 2,
                          {(d / "u.h5").string(), "holds an unfinished run of this spec (8 of 40 variants stored)",
                           "--resume finishes it, --force starts over"});
-  EXPECT_EQ(stored(d / "u.h5"), 8u);
+  EXPECT_EQ(test::stored_variants(d / "u.h5"), 8u);
   ASSERT_EQ(run_cli(mc(d / "b.toml", d / "s.h5", "--force")).exit_code, 0);
   EXPECT_EQ(batch::read_variants(d / "s.h5").size(), 24u);
   fs::remove_all(d);
@@ -150,7 +145,7 @@ TEST(StoreFaults, APendingVariantCannotBeExported) {
   ASSERT_EQ(run_cli(mc(d / "mc.toml", d / "k.h5"), "SIXDOF_TEST_KILL_AT=chunk-stored:1").exit_code, kKilled);
   // One chunk (8 variants) stored, the other 32 pending.
   const auto variants = batch::read_variants(d / "k.h5");
-  ASSERT_EQ(stored(d / "k.h5"), 8u);
+  ASSERT_EQ(test::stored_variants(d / "k.h5"), 8u);
   std::size_t done = 0, pending = 0;
   while (variants[done].status == batch::VariantStatus::Pending) ++done;
   while (variants[pending].status != batch::VariantStatus::Pending) ++pending;
@@ -180,7 +175,7 @@ TEST(StoreFaults, AFullDiskIsOneLineWithTheOsReasonAndLosesNothing) {
     } unmount{mnt};
     const Outcome full = run_cli(mc(d / "mc.toml", mnt / "s.h5"));
     expect_one_clear_error(full, 2, {(mnt / "s.h5").string(), "No space left on device"});
-    const std::size_t kept = stored(mnt / "s.h5");
+    const std::size_t kept = test::stored_variants(mnt / "s.h5");
     EXPECT_GT(kept, 0u) << "nothing of what fitted was kept";
     // Room again: --resume runs only the rest and gives the uninterrupted store.
     ASSERT_EQ(::mount("tmpfs", mnt.c_str(), "tmpfs", MS_REMOUNT, "size=16m"), 0) << std::strerror(errno);

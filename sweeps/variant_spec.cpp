@@ -474,8 +474,9 @@ double nominal_value(const std::string& parameter, const Scenario& nominal, cons
       return std::nan("");
     }
   }
+  // An inserted number (a wind the case lacks) starts from its reader's default.
   const ScenarioParameter* p = reference::find_parameter(nominal, parameter);
-  return p && p->present ? p->nominal : std::nan("");
+  return p ? p->nominal : std::nan("");
 }
 
 std::vector<std::string> beyond_initial_state(const VariantSpec& spec, const Variant& v) {

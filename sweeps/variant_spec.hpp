@@ -128,8 +128,9 @@ std::pair<Scenario, RunSettings> materialize(const VariantSpec& spec, const Vari
 // ...). Empty: the file reproduces the variant's run.
 // The nominal value a dispersion's delta is added to, for one case: a
 // scenario number in the case file's units, or a model constant as the case
-// uses it (its override, else the DAVE-ML file's value). NaN when the case
-// does not have it.
+// uses it (its override, else the DAVE-ML file's value); for a number the
+// case inserts (a wind it lacks), the reader's default. NaN for a parameter
+// the case does not know.
 double nominal_value(const std::string& parameter, const Scenario& nominal, const std::filesystem::path& data_dir);
 
 std::vector<std::string> beyond_initial_state(const VariantSpec& spec, const Variant& v);

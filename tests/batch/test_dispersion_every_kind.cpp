@@ -344,12 +344,15 @@ TEST_P(DirectEdit, SampleEqualsTheValueWrittenIntoTheCase) {
       const double value = m.make_workspace()[static_cast<std::size_t>(m.require(var))];
       auto& overrides = direct.overrides.of(role);
       const auto it = std::find_if(overrides.begin(), overrides.end(), [&](const auto& o) { return o.first == var; });
+      // What the store records as the delta's nominal is what it is added to here.
+      EXPECT_EQ(sweeps::nominal_value(name, nominal, SIXDOF_TEST_DATA_DIR), it != overrides.end() ? it->second : value);
       if (it != overrides.end()) it->second += dc.delta;
       else overrides.emplace_back(var, value + dc.delta);
     }
   if (!model_constant) {
     const ScenarioParameter* p = reference::find_parameter(nominal, name);
     ASSERT_TRUE(p) << name;
+    EXPECT_EQ(sweeps::nominal_value(name, nominal, SIXDOF_TEST_DATA_DIR), p->nominal);
     std::string section = p->table;
     int occurrence = 0;
     if (const std::size_t b = section.find('['); b != std::string::npos) {

@@ -8,6 +8,8 @@
 #include <iostream>
 #include <sstream>
 
+#include <tbb/parallel_for.h>
+
 #include "batch/case_runner.hpp"
 #ifdef SIXDOF_HAVE_MPI
 #include "batch/mpi_batch.hpp"
@@ -24,6 +26,7 @@
 #include "reference/data_dir.hpp"
 #include "reference/initial_state_reader.hpp"
 #include "reference/nesc_csv.hpp"
+#include "reference/orbital_checks.hpp"
 #include "sweeps/variant_options.hpp"
 
 namespace sixdof::cli {
@@ -117,11 +120,14 @@ Tally tally(const std::vector<reference::CaseComparison>& cmp) {
   return t;
 }
 
-void write_summary(const fs::path& file, const std::vector<reference::CaseComparison>& cmp) {
+// Writes `file` through a temporary and a rename, so that a full disk or a
+// kill never leaves a half-written summary.
+template <class Write>
+void write_atomically(const fs::path& file, Write write) {
   const fs::path tmp = file.string() + ".tmp";
   {
     std::ofstream o(tmp);
-    reference::write_summary_csv(o, cmp);
+    write(o);
     o.flush();
     if (!o) {
       std::error_code ec;
@@ -132,6 +138,24 @@ void write_summary(const fs::path& file, const std::vector<reference::CaseCompar
   std::error_code ec;
   fs::rename(tmp, file, ec);
   if (ec) throw std::runtime_error(file.string() + ": cannot rename the summary into place: " + ec.message());
+}
+
+void write_summary(const fs::path& file, const std::vector<reference::CaseComparison>& cmp) {
+  write_atomically(file, [&](std::ostream& o) { reference::write_summary_csv(o, cmp); });
+}
+
+// The independent checks of every orbital case run (reference/orbital_checks.hpp),
+// in parallel: each re-runs its case once or more.
+std::vector<reference::CaseChecks> check_orbital_runs(const std::vector<batch::CaseRun>& runs,
+                                                      const RunSettings& settings, const fs::path& data_dir) {
+  std::vector<const batch::CaseRun*> orbital;
+  for (const batch::CaseRun& run : runs)
+    if (std::holds_alternative<Orbital>(run.scenario->kind)) orbital.push_back(&run);
+  std::vector<reference::CaseChecks> checks(orbital.size());
+  tbb::parallel_for(std::size_t{0}, orbital.size(), [&](std::size_t i) {
+    checks[i] = reference::check_orbital_case(*orbital[i]->scenario, orbital[i]->result, settings, data_dir);
+  });
+  return checks;
 }
 
 int run_and_report(const CommonOptions& opt, const std::vector<const Scenario*>& scenarios,
@@ -186,26 +210,53 @@ int run_and_report(const CommonOptions& opt, const std::vector<const Scenario*>&
       }
     }
   }
-  if (!opt.quiet)
-    std::cout << runs.size() << " case(s), " << sweeps::describe(settings) << ", " << std::fixed << std::setprecision(2)
+  std::cout << runs.size() << " case(s), " << sweeps::describe(settings) << ", " << std::fixed << std::setprecision(2)
               << wall_s << " s wall\n";
   if (!compare) return input_errors ? 2 : failed ? 1 : 0;
 
-  reference::print_comparison_table(std::cout, cmp);
+  // Orbital cases have no NESC time histories: their verdicts are the
+  // independent checks, listed after the family table instead of "no reference".
+  const std::vector<reference::CaseChecks> checks = check_orbital_runs(runs, settings, data_dir);
+  std::vector<reference::CaseComparison> with_sims;
+  for (const reference::CaseComparison& c : cmp)
+    if (c.has_reference || std::none_of(checks.begin(), checks.end(), [&](const auto& k) { return k.case_id == c.case_id; }))
+      with_sims.push_back(c);
+  if (!opt.quiet) {
+    reference::print_comparison_table(std::cout, with_sims);
+    reference::print_independent_checks(std::cout, checks);
+  }
   if (out) {
     try {
       write_summary(*out / "summary.csv", cmp);
+      if (!checks.empty())
+        write_atomically(*out / "checks.csv",
+                         [&](std::ostream& o) { reference::write_independent_checks_csv(o, checks); });
     } catch (const std::exception& e) {
       report_error(e);
     }
   }
-  const Tally t = tally(cmp);
+  const Tally t = tally(with_sims);
+  std::size_t checks_run = 0, checks_failed = 0, check_errors = 0;
+  std::string failed_checks;
+  for (const reference::CaseChecks& c : checks) {
+    checks_run += c.checks.size();
+    checks_failed += c.failed();
+    if (!c.error.empty() || c.failed()) failed_checks += " " + c.case_id;
+    if (!c.error.empty()) {
+      ++check_errors;
+      std::cerr << "sixdof: " << c.case_id << ": independent checks incomplete: " << c.error << "\n";
+    }
+  }
   std::cout << "signals inside the family: " << t.inside << ", outside: " << t.outside
             << ", without a family (single SIM or not recorded): " << t.no_family
             << "; cases without reference data: " << t.no_reference << "\n";
+  if (!checks.empty())
+    std::cout << "independent checks of " << checks.size() << " orbital case(s): " << checks_run - checks_failed
+              << " pass, " << checks_failed << " fail" << (check_errors ? ", " + std::to_string(check_errors) + " incomplete" : "")
+              << (failed_checks.empty() ? "" : " (" + failed_checks.substr(1) + ")") << "\n";
   if (input_errors) return 2;
   if (failed) return 1;
-  return require_inside && t.outside > 0 ? 3 : 0;
+  return require_inside && (t.outside > 0 || checks_failed > 0 || check_errors > 0) ? 3 : 0;
 }
 
 }  // namespace
@@ -299,15 +350,17 @@ int cmd_run(const CommonOptions& opt, const std::vector<std::string>& ids, const
   return run_and_report(opt, {&s}, fs::path(out_dir), false, false);
 }
 
-int cmd_check(const CommonOptions& opt, const std::string& out_dir, bool require_inside) {
+int cmd_check(const CommonOptions& opt, const std::vector<std::string>& ids, bool all, const std::string& out_dir,
+              bool require_inside) {
+  if (all == !ids.empty()) throw UsageError("check: give case ids or --all (not both)");
   const reference::Catalog catalog = load_catalog(opt);
-  return run_and_report(opt, catalog.runnable(), fs::path(out_dir), true, require_inside);
+  return run_and_report(opt, all ? catalog.runnable() : select(catalog, ids), fs::path(out_dir), true, require_inside);
 }
 
 int cmd_compare(const CommonOptions& opt, std::vector<std::string> ids, bool all,
                 const std::optional<std::string>& results_dir, const std::optional<std::string>& out_dir) {
   const reference::Catalog catalog = load_catalog(opt);
-  if (all == !ids.empty()) throw std::invalid_argument("compare: give case ids or --all (not both)");
+  if (all == !ids.empty()) throw UsageError("compare: give case ids or --all (not both)");
   std::vector<const Scenario*> scenarios;
   if (all) {
     scenarios = catalog.runnable();

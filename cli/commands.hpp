@@ -3,6 +3,7 @@
 #pragma once
 #include <filesystem>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,11 @@ class Catalog;
 }
 
 namespace sixdof::cli {
+
+// A command line that names no valid command (exit 2, "sixdof: error: ...").
+struct UsageError : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
 
 struct CommonOptions {
   std::optional<std::string> data_dir;   // --data
@@ -56,7 +62,10 @@ struct IcCommandOptions {
   std::optional<std::string> out_file;
 };
 int cmd_ic(const CommonOptions& opt, const IcCommandOptions& ic);
-int cmd_check(const CommonOptions& opt, const std::string& out_dir, bool require_inside);
+// Every given case (or every runnable one with `all`): compared with the NESC
+// SIMs, the orbital ones with their independent checks (reference/orbital_checks.hpp).
+int cmd_check(const CommonOptions& opt, const std::vector<std::string>& ids, bool all, const std::string& out_dir,
+              bool require_inside);
 int cmd_compare(const CommonOptions& opt, std::vector<std::string> ids, bool all,
                 const std::optional<std::string>& results_dir, const std::optional<std::string>& out_dir);
 

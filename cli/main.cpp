@@ -1,16 +1,74 @@
 // sixdof command line: parses arguments and dispatches to cli/commands.cpp.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdlib>
 #include <iostream>
 
 #include "cli/commands.hpp"
 #include "core/integrators/steppers.hpp"
+#include "core/scenario/rocket_options.hpp"
+#include "core/trim/trim_definition.hpp"
+#include "reference/nearest_name.hpp"
+#include "sweeps/variant_options.hpp"
+
+namespace {
+
+std::string join(const std::vector<std::string>& words, const char* separator) {
+  std::string out;
+  for (const std::string& w : words) out += (out.empty() ? "" : separator) + w;
+  return out;
+}
+
+bool is_number(const std::string& s) {
+  char* end = nullptr;
+  std::strtod(s.c_str(), &end);
+  return !s.empty() && end && *end == '\0';
+}
+
+// A usage error as one "sixdof: error:" line that names the bad command or
+// option with the nearest valid one, exit 2 (docs/cli.md). CLI11's own
+// messages say neither which subcommand nor what was meant.
+int usage_error(const CLI::App& app, const CLI::ParseError& e, int argc, char** argv) {
+  std::vector<std::string> commands;
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+    commands.push_back(sub->get_name());
+  int first = 1;
+  while (first < argc && argv[first][0] == '-') ++first;
+  std::string message;
+  if (first >= argc) {
+    message = std::string(e.what()) + "; commands: " + join(commands, ", ") + " (sixdof --help)";
+  } else if (const std::string word = argv[first];
+             std::find(commands.begin(), commands.end(), word) == commands.end()) {
+    message = "unknown command '" + word + "'" + sixdof::reference::did_you_mean(word, commands) +
+              "; commands: " + join(commands, ", ");
+  } else {
+    const CLI::App* sub = app.get_subcommand(word);
+    for (int i = first + 1; i < argc && message.empty(); ++i) {
+      const std::string arg = argv[i];
+      if (arg.size() < 2 || arg[0] != '-' || arg == "--" || is_number(arg)) continue;
+      const std::string name = arg.substr(0, arg.find('='));
+      if (sub->get_option_no_throw(name) || name == "-h" || name == "--help") continue;
+      std::vector<std::string> options;
+      for (const CLI::Option* o : sub->get_options()) {
+        for (const std::string& l : o->get_lnames()) options.push_back("--" + l);
+        for (const std::string& s : o->get_snames()) options.push_back("-" + s);
+      }
+      message = word + ": unknown option '" + name + "'" + sixdof::reference::did_you_mean(name, options) +
+                " (sixdof " + word + " --help)";
+    }
+    if (message.empty()) message = word + ": " + e.what() + " (sixdof " + word + " --help)";
+  }
+  std::cerr << "sixdof: error: " << message << "\n";
+  return 2;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace sixdof::cli;
   CLI::App app{"sixdof: reproduce the NASA NESC 6-DOF check cases, compare with the published SIMs"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", SIXDOF_VERSION);
+  app.set_version_flag("--version", std::string("sixdof ") + SIXDOF_VERSION + " (git " + SIXDOF_GIT_REVISION + ")");
   CommonOptions opt;
   auto add_common = [&](CLI::App* sub, bool with_run_settings) {
     sub->add_option("--data", opt.data_dir, "NESC data directory (default: $SIXDOF_DATA, then ../shared/nesc)");
@@ -28,12 +86,13 @@ int main(int argc, char** argv) {
                     "  suffix +english-sea-level for the rounded English sea-level constants (SIM 05, F-16 cases),\n"
                     "  then +vacuum-above-86km or +isothermal-above-86km for the air above 86 km (case 17)")
         ->capture_default_str();
-    sub->add_option("--gravity-direction", opt.gravity_direction, "full | geocentric")->capture_default_str();
-    sub->add_option("--trim-definition", opt.trim_definition,
-                    "aircraft trim: zero-inertial-rate | follow-earth-curvature-pitch | hold-local-level")
+    sub->add_option("--gravity-direction", opt.gravity_direction, sixdof::sweeps::gravity_direction_names())
+        ->capture_default_str();
+    sub->add_option("--trim-definition", opt.trim_definition, "aircraft trim: " + sixdof::trim_definition_names())
         ->capture_default_str();
     sub->add_option("--inertia-rate-term", opt.inertia_rate_term,
-                    "case 17: the k J-dot omega term of Euler's equation with varying inertia: omitted | half | full")
+                    "case 17: the k J-dot omega term of Euler's equation with varying inertia: " +
+                        sixdof::inertia_rate_term_names())
         ->capture_default_str();
     sub->add_option("--control-law", opt.control_law,
                     "aircraft control law: step (sampled at every integration step, held through its stages) |\n"
@@ -71,12 +130,17 @@ int main(int argc, char** argv) {
   add_common(ic, true);
 
   std::string check_out;
+  std::vector<std::string> check_ids;
   bool check_all = false, require_inside = false;
-  auto* check = app.add_subcommand("check", "run every runnable case, compare with the NESC SIMs, write OUT/ and OUT/summary.csv\n"
-                                            "  example: sixdof check --all -o out");
-  check->add_flag("--all", check_all, "every runnable case")->required();
+  auto* check = app.add_subcommand("check", "run cases, compare with the NESC SIMs (orbital cases: with their independent checks),\n"
+                                            "  write OUT/<case-id>.csv, OUT/summary.csv and OUT/checks.csv\n"
+                                            "  examples: sixdof check --all -o out\n"
+                                            "            sixdof check orbit-02 atmos-09 -o out");
+  check->add_option("cases", check_ids, "case ids (see 'sixdof cases')");
+  check->add_flag("--all", check_all, "every runnable case");
   check->add_option("-o,--out", check_out, "output directory")->required();
-  check->add_flag("--require-inside", require_inside, "exit 3 if any compared signal is outside the family");
+  check->add_flag("--require-inside", require_inside,
+                  "exit 3 if any compared signal is outside the family or any independent check fails");
   add_common(check, true);
 
   std::vector<std::string> cmp_ids;
@@ -119,7 +183,8 @@ int main(int argc, char** argv) {
     sub->add_option("--integrators", b.integrators, "grid: integrators (" + sixdof::integrator_names() + ")")->delimiter(',');
     sub->add_option("--steps", b.steps_s, "grid: steps [s]")->delimiter(',');
     sub->add_option("--atmospheres", b.atmospheres, "grid: atmosphere forms")->delimiter(',');
-    sub->add_option("--gravity-directions", b.gravity_directions, "grid: full, geocentric")->delimiter(',');
+    sub->add_option("--gravity-directions", b.gravity_directions, "grid: " + sixdof::sweeps::gravity_direction_names())
+        ->delimiter(',');
     sub->add_option("--constants", b.constants, "grid: si, spreadsheet")->delimiter(',');
     sub->add_option("--lags", b.lags, "grid: recording lag in integration frames")->delimiter(',');
     sub->add_option("--data", opt.data_dir, "NESC data directory");
@@ -189,7 +254,8 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    return usage_error(app, e, argc, argv);
   }
   try {
     if (*cases) return cmd_cases(opt);
@@ -197,7 +263,7 @@ int main(int argc, char** argv) {
     if (*trim) return cmd_trim(opt, trim_id, trim->count("--trim-definition") > 0);
     if (*run) return cmd_run(opt, run_ids, run_out, run_ic);
     if (*ic) return cmd_ic(opt, ic_opt);
-    if (*check) return cmd_check(opt, check_out, require_inside);
+    if (*check) return cmd_check(opt, check_ids, check_all, check_out, require_inside);
     if (*sweep || *mc) {
       BatchCommandOptions& b = *sweep ? sweep_opt : mc_opt;
       if (*mc && mc_sample >= 0) b.sample = mc_sample;

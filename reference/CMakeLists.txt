@@ -8,6 +8,9 @@ add_library(sixdof_reference STATIC
   catalog_aircraft.cpp
   catalog_rocket.cpp
   initial_state_reader.cpp
+  orbital_checks.cpp
+  two_body.cpp
+  nearest_name.cpp
 )
 target_include_directories(sixdof_reference PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_features(sixdof_reference PUBLIC cxx_std_20)

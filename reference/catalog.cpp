@@ -1,4 +1,5 @@
 #include "reference/catalog.hpp"
+#include "reference/nearest_name.hpp"
 
 #include <algorithm>
 #include <fstream>
@@ -246,9 +247,11 @@ Catalog Catalog::load(const std::filesystem::path& dir) {
 const Scenario& Catalog::find(const std::string& id) const {
   for (const Scenario& s : scenarios_)
     if (s.id == id) return s;
+  std::vector<std::string> ids;
+  for (const Scenario& s : scenarios_) ids.push_back(s.id);
   std::ostringstream m;
-  m << "unknown case id '" << id << "'; known ids:";
-  for (const Scenario& s : scenarios_) m << " " << s.id;
+  m << "unknown case id '" << id << "'" << did_you_mean(id, ids) << "; known ids:";
+  for (const std::string& known : ids) m << " " << known;
   throw ScenarioError(m.str());
 }
 

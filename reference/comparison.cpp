@@ -415,6 +415,10 @@ void write_summary_csv(std::ostream& out, const std::vector<CaseComparison>& cas
 void print_comparison_table(std::ostream& out, const std::vector<CaseComparison>& cases) {
   using V = SignalComparison::Verdict;
   constexpr int kNum = 11;
+  if (std::any_of(cases.begin(), cases.end(), [](const CaseComparison& c) { return c.has_reference; }))
+    out << "Columns (docs/comparison.md): |d-SIMnn| = max |sixdof - SIM nn| over the common time grid;\n"
+           "  W = the family's spread (largest deviation between two agreeing SIMs); T = tolerance max(W, F),\n"
+           "  F = the files' resolution floor 1e-9 |x| + 1e-12; inside: the nearest agreeing SIM within T.\n\n";
   for (const CaseComparison& cc : cases) {
     out << "Case " << cc.case_id;
     if (!cc.has_reference) {

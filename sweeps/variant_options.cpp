@@ -56,14 +56,25 @@ Atmosphere parse_atmosphere_form(const std::string& text) {
   throw std::invalid_argument("atmosphere form '" + text + "': expected 'equations', 'table-<step>m' (e.g. table-1000m), 'table-1000m-500m' or 'table:<metres,...>', optionally followed by '+english-sea-level' and/or '+vacuum-above-86km' or '+isothermal-above-86km'");
 }
 
-GravityDirection parse_gravity_direction(const std::string& text) {
-  if (text == "full") return GravityDirection::FullVector;
-  if (text == "geocentric") return GravityDirection::GeocentricRadial;
-  throw std::invalid_argument("gravity direction '" + text + "': expected 'full' or 'geocentric'");
+std::string gravity_direction_name(GravityDirection d) {
+  switch (d) {
+    case GravityDirection::FullVector: return "full";
+    case GravityDirection::GeocentricRadial: return "geocentric";
+  }
+  return "?";
 }
 
-std::string gravity_direction_name(GravityDirection d) {
-  return d == GravityDirection::FullVector ? "full" : "geocentric";
+std::string gravity_direction_names() {
+  std::string out;
+  for (GravityDirection d : kGravityDirections)
+    out += (out.empty() ? "" : " | ") + gravity_direction_name(d);
+  return out;
+}
+
+GravityDirection parse_gravity_direction(const std::string& text) {
+  for (GravityDirection d : kGravityDirections)
+    if (text == gravity_direction_name(d)) return d;
+  throw std::invalid_argument("gravity direction '" + text + "': expected " + gravity_direction_names());
 }
 
 void apply_control_law_timing(const std::string& text, RunSettings& s) {

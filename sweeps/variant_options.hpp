@@ -15,6 +15,8 @@ Atmosphere parse_atmosphere_form(const std::string& text);
 // "full" (J2 vector, deflected from the geocentric radius) | "geocentric" (magnitude along -r)
 GravityDirection parse_gravity_direction(const std::string& text);
 std::string gravity_direction_name(GravityDirection d);
+// Every name, "full | geocentric" (help and error texts).
+std::string gravity_direction_names();
 
 // "step" (sampled every integration step, the default) | "continuous" | a
 // frame in seconds (e.g. "0.01"): sets RunSettings::control_law_continuous and

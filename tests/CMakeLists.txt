@@ -8,7 +8,8 @@ target_compile_definitions(sixdof_tests PRIVATE
   SIXDOF_TEST_DATA_DIR="${SIXDOF_DEFAULT_DATA_DIR}"
   SIXDOF_TEST_CASES_DIR="${SIXDOF_CASES_DIR}"
   SIXDOF_TEST_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures"
-  SIXDOF_BINARY="$<TARGET_FILE:sixdof>")
+  SIXDOF_BINARY="$<TARGET_FILE:sixdof>"
+  SIXDOF_GIT_REVISION_FOR_TESTS="${SIXDOF_GIT_REVISION}")
 # tests/reliability damage stores through the HDF5 API itself; the store's
 # chunks are decoded by zlib (the decoder HDF5's deflate filter uses) as an
 # independent check of the encoder (tests/batch/test_chunk_codec.cpp).

@@ -17,6 +17,8 @@ namespace sixdof {
 
 enum class GravitationModel { InverseSquare, J2 };
 enum class GravityDirection { FullVector, GeocentricRadial };
+inline constexpr GravityDirection kGravityDirections[] = {GravityDirection::FullVector,
+                                                         GravityDirection::GeocentricRadial};
 
 struct GravityField {
   GravitationModel model = GravitationModel::J2;

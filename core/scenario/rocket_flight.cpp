@@ -8,15 +8,25 @@
 
 namespace sixdof {
 
-InertiaRateTerm inertia_rate_term_from_name(std::string_view name) {
-  if (name == "omitted") return InertiaRateTerm::Omitted;
-  if (name == "half") return InertiaRateTerm::Half;
-  if (name == "full") return InertiaRateTerm::Full;
-  throw std::invalid_argument("inertia-rate term '" + std::string(name) + "': expected omitted, half or full");
+const char* inertia_rate_term_name(InertiaRateTerm k) {
+  switch (k) {
+    case InertiaRateTerm::Omitted: return "omitted";
+    case InertiaRateTerm::Half: return "half";
+    case InertiaRateTerm::Full: return "full";
+  }
+  return "?";
 }
 
-const char* inertia_rate_term_name(InertiaRateTerm k) {
-  return k == InertiaRateTerm::Omitted ? "omitted" : k == InertiaRateTerm::Half ? "half" : "full";
+std::string inertia_rate_term_names() {
+  std::string out;
+  for (InertiaRateTerm k : kInertiaRateTerms) out += (out.empty() ? "" : " | ") + std::string(inertia_rate_term_name(k));
+  return out;
+}
+
+InertiaRateTerm inertia_rate_term_from_name(std::string_view name) {
+  for (InertiaRateTerm k : kInertiaRateTerms)
+    if (name == inertia_rate_term_name(k)) return k;
+  throw std::invalid_argument("inertia-rate term '" + std::string(name) + "': expected " + inertia_rate_term_names());
 }
 namespace {
 

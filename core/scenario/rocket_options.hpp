@@ -19,8 +19,12 @@ struct RocketOptions {
   double event_shift_s = 0.0;
 };
 
+inline constexpr InertiaRateTerm kInertiaRateTerms[] = {InertiaRateTerm::Omitted, InertiaRateTerm::Half,
+                                                       InertiaRateTerm::Full};
 // "omitted" | "half" | "full"; std::invalid_argument otherwise.
 InertiaRateTerm inertia_rate_term_from_name(std::string_view name);
 const char* inertia_rate_term_name(InertiaRateTerm k);
+// Every name, "a | b | c" (help and error texts).
+std::string inertia_rate_term_names();
 
 }  // namespace sixdof

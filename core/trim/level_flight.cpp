@@ -15,12 +15,16 @@ std::string_view trim_definition_name(TrimDefinition d) {
   return "?";
 }
 
+std::string trim_definition_names() {
+  std::string out;
+  for (TrimDefinition d : kTrimDefinitions) out += (out.empty() ? "" : " | ") + std::string(trim_definition_name(d));
+  return out;
+}
+
 TrimDefinition trim_definition_from_name(std::string_view name) {
-  for (TrimDefinition d : {TrimDefinition::ZeroInertialRate, TrimDefinition::FollowEarthCurvaturePitch,
-                           TrimDefinition::HoldLocalLevel})
+  for (TrimDefinition d : kTrimDefinitions)
     if (name == trim_definition_name(d)) return d;
-  throw std::invalid_argument("trim definition '" + std::string(name) +
-                              "': expected zero-inertial-rate, follow-earth-curvature-pitch or hold-local-level");
+  throw std::invalid_argument("trim definition '" + std::string(name) + "': expected " + trim_definition_names());
 }
 
 Vector3 transport_rate_N(const EarthModel& earth, const Geodetic& p, const Vector3& v_EB_N) {

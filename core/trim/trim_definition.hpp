@@ -18,8 +18,14 @@ enum class TrimDefinition {
   HoldLocalLevel,
 };
 
+inline constexpr TrimDefinition kTrimDefinitions[] = {TrimDefinition::ZeroInertialRate,
+                                                     TrimDefinition::FollowEarthCurvaturePitch,
+                                                     TrimDefinition::HoldLocalLevel};
+
 // "zero-inertial-rate", "follow-earth-curvature-pitch", "hold-local-level".
 std::string_view trim_definition_name(TrimDefinition d);
+// Every name, "a | b | c" (help and error texts).
+std::string trim_definition_names();
 // Inverse of trim_definition_name; std::invalid_argument naming the value otherwise.
 TrimDefinition trim_definition_from_name(std::string_view name);
 

@@ -3,15 +3,14 @@
 #pragma once
 #include <gtest/gtest.h>
 
-#include <fstream>
 #include <map>
 #include <vector>
 #include <memory>
-#include <sstream>
 #include <string>
 
 #include "core/scenario/orbital_flight.hpp"
 #include "reference/catalog.hpp"
+#include "reference/orbital_checks.hpp"
 #include "tests/support/catalog.hpp"
 
 namespace sixdof::orbital_test {
@@ -60,39 +59,22 @@ inline double simpson(const std::vector<double>& f, double dt, std::size_t first
   return sum;
 }
 
-// A JEOD regression row (ORBITAL_CASES.md §6.1, jeod_SIM_dyncomp_val_states.csv).
+// A JEOD regression row (ORBITAL_CASES.md §6.1), read by the library's reader.
 struct JeodRow {
   Vector3 r, v, w;
   Matrix3 T_BI;  // inertial -> body
 };
 
 inline std::map<std::string, JeodRow> jeod_rows(double time_s) {
-  std::ifstream in(std::string(SIXDOF_TEST_DATA_DIR) + "/orbital/jeod_SIM_dyncomp_val_states.csv");
-  EXPECT_TRUE(in.good());
   std::map<std::string, JeodRow> rows;
-  std::string line;
-  bool header = false;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    if (!header) { header = true; continue; }
-    std::stringstream ss(line);
-    std::string id, cell;
-    std::getline(ss, id, ',');
-    std::vector<double> v;
-    while (std::getline(ss, cell, ',')) v.push_back(std::stod(cell));
-    if (v.size() != 23 || v[0] != time_s) continue;
-    JeodRow r;
-    r.r = Vector3(v[1], v[2], v[3]);
-    r.v = Vector3(v[4], v[5], v[6]);
-    r.w = Vector3(v[7], v[8], v[9]);
-    for (int i = 0; i < 9; ++i) r.T_BI(i / 3, i % 3) = v[10 + static_cast<std::size_t>(i)];
-    rows[id] = r;
-  }
+  for (const auto& [id, states] : reference::read_jeod_end_states(SIXDOF_TEST_DATA_DIR))
+    for (const reference::JeodEndState& s : states)
+      if (s.time_s == time_s) rows[id] = JeodRow{s.r_m, s.v_m_s, s.w_IB_B_rad_s, s.R_BI};
   return rows;
 }
 
 // JEOD's regression runs fit GM = 3.986004415e14 for spherical gravity
 // (ORBITAL_CASES.md §6.2): the constants variant for comparing with them.
-constexpr double kJeodSphericalGm = 3.986004415e14;
+constexpr double kJeodSphericalGm = reference::kJeodSphericalGm_m3_s2;
 
 }  // namespace sixdof::orbital_test

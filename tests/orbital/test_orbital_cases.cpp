@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/earth/lvlh.hpp"
+#include "reference/two_body.hpp"
 #include "orbital_test_support.hpp"
 
 using namespace sixdof;
@@ -45,6 +46,53 @@ double angle_between(const Matrix3& A, const Matrix3& B) {
 }
 
 }  // namespace
+
+// The library's universal-variable Kepler (reference/two_body.hpp, used by
+// `sixdof check`) against this file's eccentric-anomaly form: a second
+// formulation. Circular to e = 0.7, forward and backward, up to 20 orbits;
+// both solve to ~1e-15 in the anomaly, so 1e-12 relative to |r| (of the
+// order of 20 orbits x 2 pi x ~1e-14 rounding of the anomaly's terms).
+TEST(TwoBody, UniversalVariablesMatchTheEccentricAnomalyForm) {
+  const double mu = 3.98600436e14;
+  const Vector3 r0(6.8e6, 0.0, 0.0);
+  for (double speed_factor : {1.0, 1.05, 1.2, 1.3}) {  // e = 0, 0.1, 0.44, 0.69
+    const Vector3 v0 = Vector3(0.1, 1.0, 0.3).normalized() * std::sqrt(mu / r0.norm()) * speed_factor;
+    for (double dt : {1.0, 60.0, 5000.0, -3000.0, 28800.0, 20 * 5600.0}) {
+      Vector3 r, v;
+      kepler(r0, v0, mu, dt, r, v);
+      const reference::TwoBodyState u = reference::kepler_propagate(r0, v0, mu, dt);
+      EXPECT_LT((u.r_m - r).norm(), 1e-12 * r.norm() * std::max(1.0, std::abs(dt) / 5600.0)) << speed_factor << " " << dt;
+      EXPECT_LT((u.v_m_s - v).norm(), 1e-12 * v.norm() * std::max(1.0, std::abs(dt) / 5600.0)) << speed_factor << " " << dt;
+    }
+  }
+}
+
+// Hyperbolic orbits (the 6D burn leaves one): energy, angular momentum and
+// the eccentricity vector are conserved, and the time of flight satisfies
+// the hyperbolic Kepler equation M = e sinh H - H, n dt = dM.
+TEST(TwoBody, HyperbolicOrbitsKeepTheirInvariantsAndTimeOfFlight) {
+  const double mu = 3.98600436e14;
+  const Vector3 r0(6.8e6, 1.0e5, -2.0e5);
+  const Vector3 v0 = Vector3(0.2, 1.0, 0.1).normalized() * 1.3 * std::sqrt(2.0 * mu / r0.norm());
+  const double a = 1.0 / (2.0 / r0.norm() - v0.squaredNorm() / mu);  // < 0
+  ASSERT_LT(a, 0.0);
+  const double e = reference::eccentricity(r0, v0, mu);
+  const double n = std::sqrt(mu / (-a * -a * -a));
+  auto mean_anomaly = [&](const Vector3& r, const Vector3& v) {
+    const double H = std::asinh(r.dot(v) / (e * std::sqrt(-mu * a)));
+    return e * std::sinh(H) - H;
+  };
+  for (double dt : {10.0, 600.0, 3600.0, 28800.0, -500.0}) {
+    const reference::TwoBodyState s = reference::kepler_propagate(r0, v0, mu, dt);
+    EXPECT_NEAR(reference::specific_energy(s.r_m, s.v_m_s, mu), reference::specific_energy(r0, v0, mu),
+                1e-12 * std::abs(reference::specific_energy(r0, v0, mu)))
+        << dt;
+    EXPECT_LT((s.r_m.cross(s.v_m_s) - r0.cross(v0)).norm(), 1e-12 * r0.cross(v0).norm()) << dt;
+    EXPECT_NEAR(reference::eccentricity(s.r_m, s.v_m_s, mu), e, 1e-12) << dt;
+    EXPECT_NEAR(mean_anomaly(s.r_m, s.v_m_s) - mean_anomaly(r0, v0), n * dt, 1e-11 * std::max(1.0, std::abs(n * dt)))
+        << dt;
+  }
+}
 
 // Case 2 against the closed-form two-body solution at every record (481).
 // Criterion of the brief: < 1 mm over 8 h at a tight step. RK4's global error

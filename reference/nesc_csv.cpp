@@ -1,5 +1,7 @@
 #include "reference/nesc_csv.hpp"
 
+#include "core/math/units.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cctype>
@@ -68,19 +70,46 @@ bool only_blank(std::string_view s) {
                      [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; });
 }
 
+// Does a header name name the time column?
+bool is_time_name(std::string_view name, const NescCsvOptions& options) {
+  if (name == "time") return true;
+  if (!options.any_time_spelling) return false;
+  auto lower_equals = [&](std::string_view want) {
+    return name.size() == want.size() &&
+           std::equal(name.begin(), name.end(), want.begin(), [](char a, char b) {
+             return std::tolower(static_cast<unsigned char>(a)) == b;
+           });
+  };
+  return lower_equals("time") || lower_equals("time_s");
+}
+
+std::string file_text(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw CsvError(file, 0, "cannot open file");
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  if (size < 0) throw CsvError(file, 0, "cannot determine file size");
+  in.seekg(0, std::ios::beg);
+  std::string text(static_cast<std::size_t>(size), '\0');
+  if (size > 0 && !in.read(text.data(), size)) throw CsvError(file, 0, "read failed");
+  return text;
+}
+
 }  // namespace
 
-TimeHistory parse_nesc_csv(std::string_view text, const fs::path& source) {
+NescCsvRead parse_nesc_csv(std::string_view text, const fs::path& source,
+                           const NescCsvOptions& options) {
   if (only_blank(text)) throw CsvError(source, 1, "empty file");
 
   LineCursor cursor(text);
   std::string_view line;
   cursor.next(line);
 
-  // Header: field index -> destination (-1 = time, -2 = ignored repeat, k = column k).
-  constexpr long kTime = -1, kIgnored = -2;
-  TimeHistory th;
-  std::vector<long> dest;
+  // Header: field index -> destination (time, ignored repeat, k = column k).
+  constexpr long kTime = NescCsvRead::kTimeField, kIgnored = NescCsvRead::kRepeatField;
+  NescCsvRead read;
+  TimeHistory& th = read.history;
+  std::vector<long>& dest = read.fields;
   bool have_time = false;
   for (std::size_t start = 0;;) {
     const std::size_t comma = line.find(',', start);
@@ -90,7 +119,8 @@ TimeHistory parse_nesc_csv(std::string_view text, const fs::path& source) {
       throw CsvError(source, 1, "empty column name in header (field " +
                                     std::to_string(dest.size() + 1) + ")");
     const std::string n(name);
-    if (n == "time") {
+    read.header.push_back(n);
+    if (is_time_name(n, options)) {
       dest.push_back(have_time ? kIgnored : kTime);
       have_time = true;
     } else if (th.find(n) >= 0) {
@@ -103,7 +133,11 @@ TimeHistory parse_nesc_csv(std::string_view text, const fs::path& source) {
     if (comma == std::string_view::npos) break;
     start = comma + 1;
   }
-  if (!have_time) throw CsvError(source, 1, "missing 'time' column in header");
+  if (!have_time)
+    throw CsvError(source, 1,
+                   options.any_time_spelling
+                       ? "missing 'time' column in header (accepted: time, Time, TIME, time_s in any case)"
+                       : "missing 'time' column in header");
   const std::size_t nfields = dest.size();
 
   // One row per remaining '\n' at most: reserve once, no reallocation.
@@ -170,58 +204,138 @@ TimeHistory parse_nesc_csv(std::string_view text, const fs::path& source) {
                          std::to_string(nfields));
   }
   if (th.time_s.empty()) throw CsvError(source, 2, "no data rows after the header");
-  return th;
+  return read;
 }
 
-TimeHistory read_nesc_csv(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw CsvError(file, 0, "cannot open file");
-  in.seekg(0, std::ios::end);
-  const std::streamoff size = in.tellg();
-  if (size < 0) throw CsvError(file, 0, "cannot determine file size");
-  in.seekg(0, std::ios::beg);
-  std::string text(static_cast<std::size_t>(size), '\0');
-  if (size > 0 && !in.read(text.data(), size)) throw CsvError(file, 0, "read failed");
-  return parse_nesc_csv(text, file);
+TimeHistory parse_nesc_csv(std::string_view text, const fs::path& source) {
+  return parse_nesc_csv(text, source, NescCsvOptions{}).history;
 }
 
-std::string unit_from_name(std::string_view name) {
-  if (name == "time") return "s";
-  if (name == "mach") return "nd";
-  // English units of the atmospheric files, SI units of the orbital files.
-  static constexpr std::array<std::string_view, 34> kUnits = {
-      "ft",    "ft_s",   "ft_s2", "ft_min", "deg",    "deg_s",  "deg_s2", "rad",
-      "rad_s", "rad_s2", "slug_ft3", "slug_ft2", "slug", "lbf_ft2", "lbf", "ftlbf",
-      "dgR",   "nmi_h",  "m",     "m_s",    "m_s2",   "km",     "km_s",   "kg",
-      "kg_m3", "kg_m2",  "Pa",    "N",      "Nm",     "N_m",    "dgK",    "K",
-      "s",     "nd"};
-  static constexpr std::array<std::string_view, 9> kAxes = {"X",    "Y",     "Z", "Roll", "Pitch",
-                                                            "Yaw", "L",     "M", "N"};
-  // Unit = the last one or two '_' tokens of `stem`, longest first ("ft_s"
-  // before "s"); at least one token must remain in front as the signal name.
-  auto unit_suffix = [](std::string_view stem) -> std::string_view {
-    const std::size_t last = stem.rfind('_');
-    if (last == std::string_view::npos || last == 0) return {};
-    const std::size_t prev = stem.rfind('_', last - 1);
-    if (prev != std::string_view::npos && prev > 0) {
-      const std::string_view two = stem.substr(prev + 1);
-      if (std::find(kUnits.begin(), kUnits.end(), two) != kUnits.end()) return two;
-    }
-    const std::string_view one = stem.substr(last + 1);
-    if (std::find(kUnits.begin(), kUnits.end(), one) != kUnits.end()) return one;
-    return {};
-  };
+NescCsvRead read_nesc_csv(const fs::path& file, const NescCsvOptions& options) {
+  return parse_nesc_csv(file_text(file), file, options);
+}
+
+TimeHistory read_nesc_csv(const fs::path& file) { return read_nesc_csv(file, NescCsvOptions{}).history; }
+
+namespace {
+
+using namespace units;
+using Q = Quantity;
+
+// Every unit suffix the reader recognises. English units of the atmospheric
+// files, SI units of the orbital records, and each one's counterpart.
+constexpr std::array<UnitInfo, 37> kUnits{{
+    {"s", Q::Time, 1.0},
+    {"ft", Q::Length, kFtToM},
+    {"m", Q::Length, 1.0},
+    {"km", Q::Length, kKmToM},
+    {"ft_s", Q::Speed, kFtToM},
+    {"ft_min", Q::Speed, kFtPerMinToMPerS},
+    {"nmi_h", Q::Speed, kKnotToMPerS},
+    {"m_s", Q::Speed, 1.0},
+    {"km_s", Q::Speed, kKmToM},
+    {"ft_s2", Q::Acceleration, kFtToM},
+    {"m_s2", Q::Acceleration, 1.0},
+    {"deg", Q::Angle, kDegToRad},
+    {"rad", Q::Angle, 1.0},
+    {"deg_s", Q::AngularRate, kDegToRad},
+    {"rad_s", Q::AngularRate, 1.0},
+    {"deg_s2", Q::AngularAcceleration, kDegToRad},
+    {"rad_s2", Q::AngularAcceleration, 1.0},
+    {"slug", Q::Mass, kSlugToKg},
+    {"kg", Q::Mass, 1.0},
+    {"lbf", Q::Force, kLbfToN},
+    {"N", Q::Force, 1.0},
+    {"ftlbf", Q::Moment, kFtLbfToNm},
+    {"Nm", Q::Moment, 1.0},
+    {"N_m", Q::Moment, 1.0},
+    {"lbf_ft2", Q::Pressure, kLbfPerFt2ToPa},
+    {"psf", Q::Pressure, kLbfPerFt2ToPa},
+    {"Pa", Q::Pressure, 1.0},
+    {"slug_ft3", Q::Density, kSlugPerFt3ToKgPerM3},
+    {"kg_m3", Q::Density, 1.0},
+    {"slug_ft2", Q::Inertia, kSlugFt2ToKgM2},
+    {"kg_m2", Q::Inertia, 1.0},
+    // Kelvin and Rankine share their zero: a factor converts them.
+    {"dgK", Q::Temperature, 1.0},
+    {"K", Q::Temperature, 1.0},
+    {"dgR", Q::Temperature, 1.0 / kRankinePerKelvin},
+    {"R", Q::Temperature, 1.0 / kRankinePerKelvin},
+    {"m3_s2", Q::GravitationalParameter, 1.0},
+    {"nd", Q::Dimensionless, 1.0},
+}};
+
+constexpr std::array<std::string_view, 9> kAxes = {"X", "Y", "Z", "Roll", "Pitch", "Yaw", "L", "M", "N"};
+
+// The unit = the last one or two '_' tokens of `stem`, longest first ("ft_s"
+// before "s"); at least one token must remain in front as the signal name.
+std::string_view unit_suffix(std::string_view stem) {
+  const std::size_t last = stem.rfind('_');
+  if (last == std::string_view::npos || last == 0) return {};
+  const std::size_t prev = stem.rfind('_', last - 1);
+  if (prev != std::string_view::npos && prev > 0) {
+    const std::string_view two = stem.substr(prev + 1);
+    if (find_unit(two)) return two;
+  }
+  const std::string_view one = stem.substr(last + 1);
+  if (find_unit(one)) return one;
+  return {};
+}
+
+}  // namespace
+
+const UnitInfo* find_unit(std::string_view suffix) {
+  for (const UnitInfo& u : kUnits)
+    if (u.suffix == suffix) return &u;
+  return nullptr;
+}
+
+const char* to_string(Quantity q) {
+  switch (q) {
+    case Q::Time: return "time";
+    case Q::Length: return "length";
+    case Q::Speed: return "speed";
+    case Q::Acceleration: return "acceleration";
+    case Q::Angle: return "angle";
+    case Q::AngularRate: return "angular rate";
+    case Q::AngularAcceleration: return "angular acceleration";
+    case Q::Mass: return "mass";
+    case Q::Force: return "force";
+    case Q::Moment: return "moment";
+    case Q::Pressure: return "pressure";
+    case Q::Density: return "density";
+    case Q::Inertia: return "moment of inertia";
+    case Q::Temperature: return "temperature";
+    case Q::GravitationalParameter: return "gravitational parameter";
+    case Q::Dimensionless: return "dimensionless";
+  }
+  return "?";
+}
+
+double convert_unit(double value, const UnitInfo& from, const UnitInfo& to) {
+  if (from.si_per_unit == to.si_per_unit) return value;
+  return value * from.si_per_unit / to.si_per_unit;
+}
+
+SignalName split_signal_name(std::string_view name) {
+  if (name == "time") return {name, "s", {}};
+  if (name == "mach") return {name, "nd", {}};
   // Prefer "<unit>_<axis>" so that the axis N of "aero_bodyMoment_ftlbf_N" is
   // not read as newtons; fall back to the whole name ("thrust_N").
   if (const std::size_t last = name.rfind('_'); last != std::string_view::npos) {
     const std::string_view axis = name.substr(last + 1);
     if (std::find(kAxes.begin(), kAxes.end(), axis) != kAxes.end()) {
-      const std::string_view u = unit_suffix(name.substr(0, last));
-      if (!u.empty()) return std::string(u);
+      const std::string_view stem = name.substr(0, last);
+      const std::string_view u = unit_suffix(stem);
+      if (!u.empty()) return {stem.substr(0, stem.size() - u.size() - 1), u, axis};
     }
   }
-  return std::string(unit_suffix(name));
+  const std::string_view u = unit_suffix(name);
+  if (u.empty()) return {name, {}, {}};
+  return {name.substr(0, name.size() - u.size() - 1), u, {}};
 }
+
+std::string unit_from_name(std::string_view name) { return std::string(split_signal_name(name).unit); }
 
 namespace {
 

@@ -20,5 +20,7 @@ inline constexpr double kSlugPerFt3ToKgPerM3 = kSlugToKg / (kFtToM * kFtToM * kF
 inline constexpr double kLbfPerFt2ToPa = kLbfToN / (kFtToM * kFtToM);
 inline constexpr double kSlugFt2ToKgM2 = kSlugToKg * kFtToM * kFtToM;
 inline constexpr double kFtLbfToNm = kLbfToN * kFtToM;
+inline constexpr double kFtPerMinToMPerS = kFtToM / 60.0;   // NESC altitudeRateWrtMsl_ft_min
+inline constexpr double kKmToM = 1000.0;                    // exact
 
 }  // namespace sixdof::units

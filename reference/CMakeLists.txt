@@ -2,6 +2,7 @@
 add_library(sixdof_reference STATIC
   data_dir.cpp
   nesc_csv.cpp
+  tool_results.cpp
   comparison.cpp
   catalog.cpp
   catalog_orbital.cpp

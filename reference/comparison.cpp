@@ -262,16 +262,6 @@ std::string number(double v) {
   return std::string(buf, res.ptr);
 }
 
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  return out + "\"";
-}
-
 std::string sci(double v, int width) {
   char buf[64];
   if (std::isnan(v))
@@ -282,6 +272,16 @@ std::string sci(double v, int width) {
 }
 
 }  // namespace
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
 
 double resolution_floor(double max_abs) { return kRelativeFloor * max_abs + kAbsoluteFloor; }
 

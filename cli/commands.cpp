@@ -24,6 +24,7 @@
 #include "reference/data_dir.hpp"
 #include "reference/initial_state_reader.hpp"
 #include "reference/nesc_csv.hpp"
+#include "reference/tool_results.hpp"
 #include "sweeps/variant_options.hpp"
 
 namespace sixdof::cli {
@@ -318,27 +319,54 @@ int cmd_compare(const CommonOptions& opt, std::vector<std::string> ids, bool all
     return run_and_report(opt, all ? scenarios : select(catalog, ids),
                           out_dir ? std::optional<fs::path>(*out_dir) : std::nullopt, true, false);
   }
-  // Compare someone else's NESC-format results: DIR/<case-id>.csv.
+  // Another tool's NESC-format results as it writes them (reference/tool_results.hpp):
+  // found by case naming, converted into the family's units, unusable columns listed.
   const fs::path data_dir = reference::resolve_data_dir(opt.data_dir, SIXDOF_DEFAULT_DATA_DIR);
+  const fs::path dir(*results_dir);
+  std::vector<std::string> case_ids;
+  for (const Scenario* s : scenarios) case_ids.push_back(s->id);
+  const std::vector<reference::CaseResultsFiles> found = reference::find_results_files(dir, case_ids);
   std::vector<reference::CaseComparison> cmp;
-  int input_errors = 0;  // a malformed results file: reported, the others still compared, exit 2
-  for (const Scenario* s : scenarios) {
-    const fs::path file = fs::path(*results_dir) / (s->id + ".csv");
-    if (!fs::exists(file)) {
-      std::cerr << "sixdof: " << file.string() << ": no results file for case " << s->id << ", skipped\n";
+  std::vector<reference::ToolResults> read;
+  int input_errors = 0;  // a malformed or ambiguous results file: reported, the others still compared, exit 2
+  auto report_error = [&](const std::exception& e) {
+    ++input_errors;
+    std::cerr << "sixdof: error: " << e.what() << "\n";
+  };
+  for (std::size_t i = 0; i < scenarios.size(); ++i) {
+    const Scenario& s = *scenarios[i];
+    const reference::CaseResultsFiles& f = found[i];
+    if (f.files.empty()) {
+      std::cerr << "sixdof: " << dir.string() << ": no results file for case " << s.id << " ("
+                << reference::results_file_names(s.id) << "), skipped\n";
       continue;
     }
     try {
-      cmp.push_back(reference::compare_case(s->id, reference::read_nesc_csv(file), load_sims(data_dir, *s)));
+      if (f.files.size() > 1) throw std::runtime_error(reference::ambiguity_message(dir, f));
+      const auto sims = load_sims(data_dir, s);
+      reference::ToolResults r = reference::read_tool_results(s.id, f.files.front(), sims);
+      for (const reference::ColumnUse& u : r.unused())
+        std::cerr << "sixdof: " << r.file.string() << ": column '" << u.column << "' not used: " << u.reason << "\n";
+      if (!opt.quiet) std::cout << s.id << ": " << reference::describe(r) << "\n";
+      cmp.push_back(reference::compare_case(s.id, r.history, sims));
+      read.push_back(std::move(r));
     } catch (const std::exception& e) {
-      ++input_errors;
-      std::cerr << "sixdof: error: " << e.what() << "\n";
+      report_error(e);
     }
   }
   reference::print_comparison_table(std::cout, cmp);
   if (out_dir) {
     make_out_dir(*out_dir);
-    write_summary(fs::path(*out_dir) / "summary.csv", cmp);
+    try {
+      write_summary(fs::path(*out_dir) / "summary.csv", cmp);
+      std::ostringstream columns;
+      reference::write_results_columns_csv(columns, read);
+      const std::string text = columns.str();
+      detail::write_file_atomically(fs::path(*out_dir) / "results_columns.csv", text.data(), text.size(),
+                                    "compare --results");
+    } catch (const std::exception& e) {
+      report_error(e);
+    }
   }
   const Tally t = tally(cmp);
   std::cout << "signals inside the family: " << t.inside << ", outside: " << t.outside << "\n";

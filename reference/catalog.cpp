@@ -202,9 +202,13 @@ Scenario load_scenario(const std::filesystem::path& file) {
   if (!in) throw ScenarioError(file.string() + ": cannot open scenario file");
   std::stringstream buf;
   buf << in.rdbuf();
+  return read_scenario_text(file, buf.str());
+}
+
+Scenario read_scenario_text(const std::filesystem::path& file, std::string text) {
   Scenario s;
   s.file = file;
-  s.source_text = buf.str();
+  s.source_text = std::move(text);
   read_scenario(parse_scenario_text(file, s.source_text), s);
   return s;
 }

@@ -17,6 +17,10 @@ struct ScenarioError : std::runtime_error {
 };
 
 Scenario load_scenario(const std::filesystem::path& file);
+// The same from text already read: as if `file` held it (its stem must be
+// the id; messages name it), nothing is read from disk. load_scenario is
+// this after reading the file; the fuzz target calls it directly.
+Scenario read_scenario_text(const std::filesystem::path& file, std::string text);
 
 // A change of one number of a scenario file (Scenario::parameters): delta in
 // the file's unit for that number.

@@ -66,3 +66,27 @@ TEST(Catalog, CasesOneToTenRunAndConvertToSi) {
 TEST(Catalog, EverySourceTextIsKept) {
   for (const Scenario& s : catalog().all()) EXPECT_NE(s.source_text.find("id = \"" + s.id + "\""), std::string::npos);
 }
+
+// read_scenario_text is load_scenario without the disk: the same scenario
+// from the same text, and the name it is given is the one checked and quoted.
+TEST(Catalog, ScenarioTextReadsAsItsFile) {
+  for (const Scenario& f : catalog().all()) {
+    const Scenario t = reference::read_scenario_text(f.file, f.source_text);
+    EXPECT_EQ(t.id, f.id);
+    EXPECT_EQ(t.file, f.file);
+    EXPECT_EQ(t.kind.index(), f.kind.index()) << f.id;
+    ASSERT_EQ(t.parameters.size(), f.parameters.size()) << f.id;
+    for (std::size_t i = 0; i < t.parameters.size(); ++i) {
+      EXPECT_EQ(t.parameters[i].name, f.parameters[i].name) << f.id;
+      EXPECT_EQ(t.parameters[i].nominal, f.parameters[i].nominal) << f.id << " " << f.parameters[i].name;
+    }
+  }
+  const Scenario& atmos01 = catalog().find("atmos-01");
+  try {
+    reference::read_scenario_text("/nonexistent/other.toml", atmos01.source_text);
+    ADD_FAILURE() << "accepted an id that is not the file's name";
+  } catch (const reference::ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/other.toml:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("does not match the file name"), std::string::npos) << e.what();
+  }
+}

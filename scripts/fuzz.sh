@@ -21,8 +21,11 @@ targets=("$@")
 scripts/install-deps.sh
 dir=${SIXDOF_ASAN_DIR:-build-asan}
 data=${SIXDOF_DATA:-../shared/nesc}
+# ccache when installed (the instrumented build is long); without it, none.
+launcher=()
+command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
 cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang \
-  -DSIXDOF_FUZZ=ON >/dev/null
+  -DSIXDOF_FUZZ=ON "${launcher[@]}" >/dev/null
 cmake --build "$dir" -j "$(nproc)" --target fuzz_targets
 
 work="$dir/fuzz"
@@ -60,6 +63,25 @@ seeds() {  # seeds <target> <dir>
   esac
 }
 
+# A libFuzzer dictionary for each text reader, made afresh from its source so
+# that it never lags behind the reader: the source's string literals (keys,
+# section and element names, enumerated values, units, parameter paths) and
+# the table headers of the target's seeds.
+dictionary() {  # dictionary <target> <seeds> <out>
+  local t=$1 s=$2 out=$3 src=()
+  case $t in
+    fuzz_daveml) src=(core/vehicle/daveml/loader.cpp core/vehicle/daveml/units.cpp) ;;
+    fuzz_nesc_csv) src=(reference/nesc_csv.cpp) ;;
+    fuzz_scenario) src=(reference/catalog*.cpp) ;;
+    fuzz_variant_spec) src=(sweeps/variant_spec.cpp sweeps/variant_options.cpp core/integrators/steppers.hpp
+                            reference/catalog*.cpp) ;;
+    *) rm -f "$out"; return ;;
+  esac
+  { grep -ho '"[A-Za-z0-9_.+-]\{2,40\}"' "${src[@]}"
+    cat "$s"/* | grep -o '^\[\{1,2\}[A-Za-z0-9_.-]*\]\{1,2\}' | sed 's/.*/"&"/' || true
+  } | sort -u >"$out"
+}
+
 status=0
 summary="$work/summary.txt"
 : >"$summary"
@@ -70,11 +92,15 @@ export ASAN_OPTIONS=${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
 for t in "${targets[@]}"; do
   seeds "$t" "$work/seeds/$t"
+  dictionary "$t" "$work/seeds/$t" "$work/seeds/$t.dict"
+  dict=()
+  [ -s "$work/seeds/$t.dict" ] && dict=(-dict="$work/seeds/$t.dict")
   mkdir -p "$work/corpus/$t"
   log="$work/$t.log"
   echo "fuzzing $t for $seconds s (log $log)"
   if "$dir/tests/fuzz/$t" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 -max_len=262144 \
-       -print_final_stats=1 -artifact_prefix="$work/artifacts/$t-" "$work/corpus/$t" "$work/seeds/$t" >"$log" 2>&1; then
+       -print_final_stats=1 "${dict[@]}" -artifact_prefix="$work/artifacts/$t-" "$work/corpus/$t" "$work/seeds/$t" \
+       >"$log" 2>&1; then
     result=ok
   else
     result=FAILED

@@ -7,7 +7,8 @@
 // resized datasets, wrong types, odd attributes, out-of-range indices,
 // truncation). An unfinished store comes with its journal, cut short and
 // with one byte changed where the input says (a torn or damaged journal).
-// Then every reader entry point runs on the result.
+// Then every reader entry point runs on the result, and it is merged as an
+// MPI rank's shard into an empty store of the same batch (absorb).
 #include <hdf5.h>
 
 #include <cstdint>
@@ -29,7 +30,10 @@ namespace fs = std::filesystem;
 
 const char* kSpec = "name = \"fuzz\"\ncases = [\"c1\", \"c2\"]\n";
 
-// Two cases, five variants (one dispersion), case c1's chunk (variants 0-2) stored.
+// Two cases, five variants (one dispersion). Open: case c1's chunk
+// (variants 0-2) stored, in the journal; finished: the same, finalized;
+// fresh: nothing stored (the store a shard is absorbed into).
+enum class Stage { Fresh, Open, Finished };
 struct Template {
   std::vector<unsigned char> store, journal;
 };
@@ -37,8 +41,8 @@ std::vector<unsigned char> slurp(const fs::path& f) {
   std::ifstream in(f, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), {}};
 }
-Template make_template(bool finished) {
-  const fs::path file = fuzz::scratch(finished ? "template-finished.h5" : "template-open.h5");
+Template make_template(Stage stage) {
+  const fs::path file = fuzz::scratch("template-" + std::to_string(static_cast<int>(stage)) + ".h5");
   batch::StoreHeader h{"0", "fuzz", "fuzz", kSpec, 1, {"aero.CD"}};
   std::vector<batch::VariantRow> rows;
   for (int i = 0; i < 5; ++i)
@@ -52,11 +56,19 @@ Template make_template(bool finished) {
     th.units = {"ft", "nd"};
     th.time_s = {0.0, 1.0};
     th.columns = {{1.0, 2.0}, {0.1, 0.2}};
-    s.store_chunk(0, {{&th, batch::VariantStatus::Ok, "m"}, {&th, batch::VariantStatus::Failed, "m"},
-                      {&th, batch::VariantStatus::Ok, "m"}});
-    if (finished) s.finalize(batch::RunAttributes{});
+    if (stage != Stage::Fresh)
+      s.store_chunk(0, {{&th, batch::VariantStatus::Ok, "m"}, {&th, batch::VariantStatus::Failed, "m"},
+                        {&th, batch::VariantStatus::Ok, "m"}});
+    if (stage == Stage::Finished) s.finalize(batch::RunAttributes{});
   }
-  return {slurp(file), finished ? std::vector<unsigned char>{} : slurp(batch::journal_path(file))};
+  return {slurp(file), stage == Stage::Finished ? std::vector<unsigned char>{} : slurp(batch::journal_path(file))};
+}
+
+// The store as `file`, with that journal (none when empty).
+void write_store(const fs::path& file, const std::vector<unsigned char>& store, const std::vector<unsigned char>& journal) {
+  fuzz::write_file(file, store.data(), store.size());
+  fs::remove(batch::journal_path(file));
+  if (!journal.empty()) fuzz::write_file(batch::journal_path(file), journal.data(), journal.size());
 }
 
 // Every object path of a file (groups and datasets), visit order.
@@ -183,32 +195,50 @@ void reader(F&& f) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  static const Template templates[2] = {make_template(false), make_template(true)};
+  static const Template templates[2] = {make_template(Stage::Open), make_template(Stage::Finished)};
+  static const Template fresh = make_template(Stage::Fresh);
   static const fs::path file = fuzz::scratch("store.h5");
+  static const fs::path host = fuzz::scratch("host.h5");
   static const fs::path csv = fuzz::scratch("store.stats.csv");
   Input in{data, size};
   const Template& t = templates[in.byte() & 1];
-  fuzz::write_file(file, t.store.data(), t.store.size());
-  fs::remove(batch::journal_path(file));
-  if (!t.journal.empty()) {
-    std::vector<unsigned char> j = t.journal;
+  std::vector<unsigned char> j = t.journal;
+  if (!j.empty()) {
     const std::size_t cut = j.size() - (in.byte() % 2 ? in.byte() * 7 % j.size() : 0);
     j.resize(cut);
     if (!j.empty() && in.byte() % 2) j[(in.byte() * 131u + in.byte()) % j.size()] ^= static_cast<unsigned char>(in.byte() | 1);
-    fuzz::write_file(batch::journal_path(file), j.data(), j.size());
   }
+  write_store(file, t.store, j);
   if (const std::size_t cut = edit(file, in); cut && cut < t.store.size()) fs::resize_file(file, cut);
 
+  // Each one-call reader once; the per-variant and per-case reads then go
+  // through one StoreReader (what the one-call forms construct each time):
+  // the same reader code, without opening the store a dozen times an input.
   reader([&] { batch::BatchStore::is_complete(file); });
   reader([&] { batch::read_dispersion_parameters(file); });
-  std::size_t variants = 0;
-  reader([&] { variants = batch::read_variants(file).size(); });
+  reader([&] { batch::read_variants(file); });
+  reader([&] { batch::read_variant_history(file, 0); });
   reader([&] {
-    for (const std::string& id : batch::read_case_ids(file)) batch::read_case_data(file, id);
+    const std::vector<std::string> ids = batch::read_case_ids(file);
+    if (!ids.empty()) batch::read_case_data(file, ids.front());
   });
-  for (std::size_t v = 0; v <= std::min<std::size_t>(variants, 8); ++v)
-    reader([&] { batch::read_variant_history(file, v); });
+  reader([&] {
+    const batch::StoreReader r(file);
+    const std::size_t variants = r.variants().size();
+    for (std::size_t v = 1; v <= std::min<std::size_t>(variants, 8); ++v) reader([&] { r.history(v); });
+    for (const std::string& id : r.case_ids())
+      reader([&] {
+        const batch::CaseRows rows = r.case_rows(id);
+        for (const std::string& s : rows.layout.signals) r.signal(id, s);
+        r.column(id, rows.layout.signals, rows.layout.time_s.size() / 2);
+      });
+  });
   reader([&] { batch::write_monte_carlo_statistics(file, csv); });
+  // The store as an MPI rank's shard, merged into an empty store of the same batch.
+  reader([&] {
+    write_store(host, fresh.store, fresh.journal);
+    batch::BatchStore::open_for_resume(host, kSpec).absorb(file);
+  });
   reader([&] {
     batch::BatchStore s = batch::BatchStore::open_for_resume(file, kSpec);
     TimeHistory th;

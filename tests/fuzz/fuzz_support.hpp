@@ -33,14 +33,14 @@ inline void write_file(const std::filesystem::path& file, const std::uint8_t* da
   o.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
 }
 
-// Runs f; the reader's typed error Expected (and types derived from it) is
-// the designed outcome for bad input, anything else is a finding.
-template <class Expected, class F>
+// Runs f; the reader's typed errors Expected... (and types derived from
+// them) are the designed outcome for bad input, anything else is a finding.
+template <class... Expected, class F>
 void expect_typed(F&& f) {
   try {
     f();
-  } catch (const Expected&) {
   } catch (const std::exception& e) {
+    if ((dynamic_cast<const Expected*>(&e) || ...)) return;
     std::fprintf(stderr, "untyped exception %s: %s\n", typeid(e).name(), e.what());
     std::abort();
   }

@@ -1,5 +1,6 @@
 // The variant spec TOML reader (sweep / mc), against the real catalog, then
-// the expansion and the Monte-Carlo draws of a small spec.
+// the expansion, the Monte-Carlo draws and the first materialized variants
+// of a small spec.
 #include <cstdint>
 
 #include "reference/catalog.hpp"
@@ -18,9 +19,19 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                                             spec.atmospheres.size() * spec.gravity_directions.size() *
                                             spec.constants.size() * spec.recording_lag_frames.size());
     if (grid * static_cast<double>(std::max(spec.samples, 1L)) > 1000.0) return;
-    for (const sweeps::Variant& v : sweeps::expand(spec)) (void)v;
+    const std::vector<sweeps::Variant> variants = sweeps::expand(spec);
     for (std::size_t j = 0; j < spec.dispersions.size(); ++j)
       for (long s = 0; s < std::min(spec.samples, 8L); ++s) sweeps::draw_delta(spec, j, s);
+    // What the batch does with the first variants before running them: the
+    // case read again with the deltas (its reader's errors are designed
+    // outcomes too: a delta may make the case invalid) and the nominals.
+    for (std::size_t i = 0; i < std::min<std::size_t>(variants.size(), 4); ++i)
+      fuzz::expect_typed<sweeps::SpecError, reference::ScenarioError>([&] {
+        const Scenario& nominal = catalog.find(variants[i].case_id);
+        sweeps::materialize(spec, variants[i], nominal, SIXDOF_FUZZ_DATA_DIR);
+        for (const sweeps::Dispersion& d : spec.dispersions)
+          sweeps::nominal_value(d.parameter, nominal, SIXDOF_FUZZ_DATA_DIR);
+      });
   });
   return 0;
 }

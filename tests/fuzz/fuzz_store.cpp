@@ -7,8 +7,8 @@
 // resized datasets, wrong types, odd attributes, out-of-range indices,
 // truncation). An unfinished store comes with its journal, cut short and
 // with one byte changed where the input says (a torn or damaged journal).
-// Then every reader entry point runs on the result, and it is merged as an
-// MPI rank's shard into an empty store of the same batch (absorb).
+// Then every reader runs on the result, it is merged as an MPI rank's shard
+// into an empty store of the same batch (absorb), and resumed and finished.
 #include <hdf5.h>
 
 #include <cstdint>
@@ -195,11 +195,16 @@ void reader(F&& f) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  // HDF5 callocs about 1 MB for each file it opens (the metadata cache) and,
+  // past its free-list limits, frees it; under ASan's quarantine every open
+  // then faults in fresh pages, most of an input's time. Unlimited free lists
+  // reuse the blocks (HDF5's own memory, not the reader's).
+  static const bool unlimited = H5set_free_list_limits(-1, -1, -1, -1, -1, -1) >= 0;
+  (void)unlimited;
   static const Template templates[2] = {make_template(Stage::Open), make_template(Stage::Finished)};
   static const Template fresh = make_template(Stage::Fresh);
   static const fs::path file = fuzz::scratch("store.h5");
   static const fs::path host = fuzz::scratch("host.h5");
-  static const fs::path csv = fuzz::scratch("store.stats.csv");
   Input in{data, size};
   const Template& t = templates[in.byte() & 1];
   std::vector<unsigned char> j = t.journal;
@@ -211,29 +216,25 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   write_store(file, t.store, j);
   if (const std::size_t cut = edit(file, in); cut && cut < t.store.size()) fs::resize_file(file, cut);
 
-  // Each one-call reader once; the per-variant and per-case reads then go
-  // through one StoreReader (what the one-call forms construct each time):
-  // the same reader code, without opening the store a dozen times an input.
+  // Every read through one StoreReader (what each one-call form such as
+  // read_variants constructs, so the same reader code): each open of a store
+  // costs more than all the reads of this small one.
   reader([&] { batch::BatchStore::is_complete(file); });
-  reader([&] { batch::read_dispersion_parameters(file); });
-  reader([&] { batch::read_variants(file); });
-  reader([&] { batch::read_variant_history(file, 0); });
-  reader([&] {
-    const std::vector<std::string> ids = batch::read_case_ids(file);
-    if (!ids.empty()) batch::read_case_data(file, ids.front());
-  });
   reader([&] {
     const batch::StoreReader r(file);
+    r.complete();
+    r.spec_toml();
+    r.dispersion_parameters();
     const std::size_t variants = r.variants().size();
-    for (std::size_t v = 1; v <= std::min<std::size_t>(variants, 8); ++v) reader([&] { r.history(v); });
+    for (std::size_t v = 0; v <= std::min<std::size_t>(variants, 8); ++v) reader([&] { r.history(v); });
     for (const std::string& id : r.case_ids())
       reader([&] {
         const batch::CaseRows rows = r.case_rows(id);
         for (const std::string& s : rows.layout.signals) r.signal(id, s);
         r.column(id, rows.layout.signals, rows.layout.time_s.size() / 2);
       });
+    reader([&] { batch::monte_carlo_statistics_csv(r, nullptr); });
   });
-  reader([&] { batch::write_monte_carlo_statistics(file, csv); });
   // The store as an MPI rank's shard, merged into an empty store of the same batch.
   reader([&] {
     write_store(host, fresh.store, fresh.journal);

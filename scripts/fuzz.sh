@@ -66,7 +66,7 @@ seeds() {  # seeds <target> <dir>
 # A libFuzzer dictionary for each text reader, made afresh from its source so
 # that it never lags behind the reader: the source's string literals (keys,
 # section and element names, enumerated values, units, parameter paths) and
-# the table headers of the target's seeds.
+# the table headers of the target's seeds (and, for specs, the case ids).
 dictionary() {  # dictionary <target> <seeds> <out>
   local t=$1 s=$2 out=$3 src=()
   case $t in
@@ -79,6 +79,10 @@ dictionary() {  # dictionary <target> <seeds> <out>
   esac
   { grep -ho '"[A-Za-z0-9_.+-]\{2,40\}"' "${src[@]}"
     cat "$s"/* | grep -o '^\[\{1,2\}[A-Za-z0-9_.-]*\]\{1,2\}' | sed 's/.*/"&"/' || true
+    # A spec names cases by id: the catalog's ids.
+    if [ "$t" = fuzz_variant_spec ]; then
+      for c in reference/cases/*.toml; do c=${c##*/}; echo "\"${c%.toml}\""; done
+    fi
   } | sort -u >"$out"
 }
 

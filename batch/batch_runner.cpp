@@ -428,15 +428,10 @@ std::string variant_summary_csv(const StoreReader& store, const fs::path& data_d
       // variants are compared.
       if (!sims.empty() && variants[vi].status == VariantStatus::Ok && variants[vi].row.sample < 0) {
         const reference::CaseComparison cmp = reference::compare_case(id, store.history(vi), sims);
-        double worst = 0.0;
-        std::string worst_signal;
-        for (const auto& sig : cmp.signals)
-          if (sig.tolerance > 0.0 && sig.nearest_dev / sig.tolerance > worst) {
-            worst = sig.nearest_dev / sig.tolerance;
-            worst_signal = sig.signal;
-          }
+        const reference::SignalComparison* w = cmp.worst();
         o << "," << cmp.count(reference::SignalComparison::Verdict::Inside) << ","
-          << cmp.count(reference::SignalComparison::Verdict::Outside) << "," << worst_signal << "," << worst;
+          << cmp.count(reference::SignalComparison::Verdict::Outside) << "," << (w ? w->signal : std::string()) << ","
+          << (w ? w->nearest_dev / w->tolerance : 0.0);
       } else {
         o << ",,,,";
       }

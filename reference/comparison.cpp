@@ -351,6 +351,17 @@ bool CaseComparison::all_inside() const {
          count(SignalComparison::Verdict::Outside) == 0;
 }
 
+const SignalComparison* CaseComparison::worst() const {
+  const SignalComparison* w = nullptr;
+  double ratio = 0.0;  // a signal matching the family exactly (ratio 0) is nobody's worst
+  for (const SignalComparison& sc : signals)
+    if (sc.tolerance > 0.0 && sc.nearest_dev / sc.tolerance > ratio) {
+      ratio = sc.nearest_dev / sc.tolerance;
+      w = &sc;
+    }
+  return w;
+}
+
 CaseComparison compare_case(const std::string& case_id, const TimeHistory& ours,
                             const std::vector<std::pair<std::string, TimeHistory>>& sims) {
   CaseComparison cc;

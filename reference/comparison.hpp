@@ -92,6 +92,9 @@ struct CaseComparison {
   // True iff there is a reference, at least one signal is Inside and none is
   // Outside. NoFamily and NotRecorded count neither way.
   bool all_inside() const;
+  // The signal farthest from the family relative to its tolerance (largest
+  // nearest_dev / tolerance > 0), or nullptr when there is none.
+  const SignalComparison* worst() const;
 };
 
 // Compares `ours` with the SIM records of one case (pairs of SIM number and

@@ -6,6 +6,7 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <map>
 #include <set>
@@ -647,14 +648,60 @@ CaseExplanation explain_case(const Scenario& scenario, const std::vector<std::pa
   return out;
 }
 
-namespace {
-
 std::string csv_field(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
   std::string q = "\"";
   for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
   return q + "\"";
 }
+
+std::vector<std::string> split_csv_record(const std::string& line) {
+  std::vector<std::string> out(1);
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        out.back() += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        out.back() += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      out.emplace_back();
+    } else if (c != '\r') {
+      out.back() += c;
+    }
+  }
+  return out;
+}
+
+std::vector<ExplanationRow> read_explain_csv(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw std::invalid_argument(file.string() + ": cannot open explanation table");
+  std::string line;
+  if (!std::getline(in, line))
+    throw std::invalid_argument(file.string() + ": empty file, expected the header " + kExplainCsvHeader);
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  if (line != kExplainCsvHeader)
+    throw std::invalid_argument(file.string() + ":1: header is '" + line + "', expected '" + kExplainCsvHeader + "'");
+  std::vector<ExplanationRow> rows;
+  for (std::size_t n = 2; std::getline(in, line); ++n) {
+    if (line.empty() || line == "\r") continue;
+    const std::vector<std::string> f = split_csv_record(line);
+    if (f.size() != 6)
+      throw std::invalid_argument(file.string() + ":" + std::to_string(n) + ": " + std::to_string(f.size()) +
+                                  " fields, expected 6 (" + kExplainCsvHeader + ")");
+    rows.push_back({f[0], f[1], f[2], f[3], f[4], f[5]});
+  }
+  return rows;
+}
+
+namespace {
 
 std::string number(double v) {
   if (!std::isfinite(v)) return "";
@@ -666,7 +713,7 @@ std::string number(double v) {
 }  // namespace
 
 void write_explain_csv(std::ostream& out, const std::vector<CaseExplanation>& cases) {
-  out << "case,sim,signal,explanation,fraction_explained,residual\n";
+  out << kExplainCsvHeader << '\n';
   auto row = [&](const std::string& c, const std::string& sim, const std::string& signal, const std::string& words,
                  double fraction, double residual) {
     out << csv_field(c) << ',' << csv_field(sim) << ',' << csv_field(signal) << ',' << csv_field(words) << ','

@@ -134,4 +134,20 @@ CaseExplanation skipped_case(const std::string& case_id, const std::string& note
 // quote are quoted (RFC 4180); numbers in shortest round-trip form.
 void write_explain_csv(std::ostream& out, const std::vector<CaseExplanation>& cases);
 
+// One row of explain.csv as read back (`sixdof report` shows them): text
+// fields as written, the numbers as their text (empty when undefined).
+struct ExplanationRow {
+  std::string case_id, sim, signal, explanation, fraction_explained, residual;
+};
+inline constexpr const char* kExplainCsvHeader = "case,sim,signal,explanation,fraction_explained,residual";
+// Reads a file written by write_explain_csv; throws std::invalid_argument
+// naming the file and line for a missing file, another header or a row that
+// does not have six fields.
+std::vector<ExplanationRow> read_explain_csv(const std::filesystem::path& file);
+
+// RFC 4180 for the tables sixdof writes and reads back: a field quoted when
+// it holds a comma, quote or newline; one record (a line) split into fields.
+std::string csv_field(const std::string& s);
+std::vector<std::string> split_csv_record(const std::string& line);
+
 }  // namespace sixdof::sweeps

@@ -5,6 +5,7 @@ add_library(sixdof_outputs STATIC
   hdf5_store.cpp
   initial_conditions_writer.cpp
   html_report.cpp
+  signal_labels.cpp
 )
 target_include_directories(sixdof_outputs PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_features(sixdof_outputs PUBLIC cxx_std_20)
@@ -18,3 +19,10 @@ else()
   target_compile_definitions(sixdof_outputs PRIVATE ${HDF5_C_DEFINITIONS} ${HDF5_DEFINITIONS})
   target_link_libraries(sixdof_outputs PRIVATE ${HDF5_C_LIBRARIES} ${HDF5_LIBRARIES})
 endif()
+
+# What the HTML report shows (overview, case, sweep and Monte-Carlo sections):
+# it reads check outputs, batch stores and explanation tables, so it links
+# the libraries that read them (sixdof_batch itself links sixdof_outputs).
+add_library(sixdof_report STATIC report_model.cpp)
+target_include_directories(sixdof_report PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(sixdof_report PUBLIC sixdof_outputs sixdof_reference sixdof_batch sixdof_sweeps sixdof_store_sensitivity)

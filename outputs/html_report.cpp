@@ -123,7 +123,7 @@ void polyline(std::ostringstream& o, const Line& l, const Mapper& m) {
   }
   if (d.empty()) return;
   o << "<path class=\"ln\" d=\"" << d << "\" stroke=\"" << esc(l.color) << "\" stroke-width=\"" << l.width << "\""
-    << (l.dashed ? " stroke-dasharray=\"5 3\"" : "") << "/>";
+    << (l.dash.empty() ? "" : " stroke-dasharray=\"" + esc(l.dash) + "\"") << "/>";
 }
 
 void band(std::ostringstream& o, const Band& b, const Mapper& m) {
@@ -168,10 +168,11 @@ void render_plot(std::ostringstream& o, const Plot& p) {
   for (const Line& l : p.lines) polyline(o, l, m);
   o << "</svg></svg><div class=\"legend\">";
   for (const Band& b : p.bands)
-    o << "<span><i class=\"sw band\" style=\"background:" << esc(b.color) << "\"></i>" << esc(b.label) << "</span>";
+    o << "<span><i class=\"sw\" style=\"background:" << esc(b.color) << "\"></i>" << esc(b.label) << "</span>";
   for (const Line& l : p.lines)
-    o << "<span><i class=\"sw" << (l.dashed ? " dash" : "") << "\" style=\"border-color:" << esc(l.color)
-      << "\"></i>" << esc(l.label) << "</span>";
+    o << "<span><svg class=\"sw\" width=\"24\" height=\"8\"><line x1=\"0\" y1=\"4\" x2=\"24\" y2=\"4\" stroke=\""
+      << esc(l.color) << "\" stroke-width=\"2\"" << (l.dash.empty() ? "" : " stroke-dasharray=\"" + esc(l.dash) + "\"")
+      << "/></svg>" << esc(l.label) << "</span>";
   o << "</div></figure>\n";
 }
 
@@ -208,7 +209,7 @@ void render_bars(std::ostringstream& o, const Bars& b) {
   }
   o << "</svg><div class=\"legend\">";
   for (const BarGroup& g : b.groups)
-    o << "<span><i class=\"sw band\" style=\"background:" << esc(g.color) << "\"></i>" << esc(g.name) << "</span>";
+    o << "<span><i class=\"sw\" style=\"background:" << esc(g.color) << "\"></i>" << esc(g.name) << "</span>";
   o << "<span>whiskers: 95 % bootstrap interval</span></div>";
   if (!b.note.empty()) o << "<p class=\"note\">" << esc(b.note) << "</p>";
   o << "</figure>\n";
@@ -220,9 +221,16 @@ void render_table(std::ostringstream& o, const Table& t) {
   o << "<tr>";
   for (const std::string& h : t.header) o << "<th>" << esc(h) << "</th>";
   o << "</tr>";
-  for (const auto& row : t.rows) {
-    o << "<tr>";
-    for (const std::string& c : row) o << "<td>" << esc(c) << "</td>";
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    const std::string cls = r < t.row_class.size() ? t.row_class[r] : std::string();
+    const std::string link = r < t.row_link.size() ? t.row_link[r] : std::string();
+    o << (cls.empty() ? "<tr>" : "<tr class=\"" + esc(cls) + "\">");
+    for (std::size_t c = 0; c < t.rows[r].size(); ++c) {
+      if (c == 0 && !link.empty())
+        o << "<td><a href=\"#" << anchor(link) << "\">" << esc(t.rows[r][c]) << "</a></td>";
+      else
+        o << "<td>" << esc(t.rows[r][c]) << "</td>";
+    }
     o << "</tr>";
   }
   o << "</table>\n";
@@ -261,11 +269,13 @@ constexpr const char* kScript = R"JS(
     var big = 0;
     t.values.forEach(function (v) { big = Math.max(big, Math.abs(v)); });
     var expo = big >= 1e6 || big < 1e-3;
-    var digits = Math.max(0, Math.min(6, Math.round(Math.log10(big / t.step))));
+    // Mantissa digits: as many as the step has below the largest tick's
+    // leading digit (1.5e-5 and 1.0e-5 for a step of 5e-6, not 2e-5 twice).
+    var digits = Math.max(0, Math.min(6, Math.floor(Math.log10(big) + 1e-9) - Math.floor(Math.log10(t.step) + 1e-9)));
     var decimals = Math.max(0, Math.min(10, -Math.floor(Math.log10(t.step) + 1e-9)));
     return function (v) { return v === 0 ? '0' : expo ? v.toExponential(digits) : v.toFixed(decimals); };
   }
-  var G = 10000, L = 78, T = 12, W = 570, H = 204;
+  var G = 10000, L = 78, T = 12, W = 570, H = 204, MINV = +document.body.dataset.minView;
   function setup(svg) {
     var x0 = +svg.dataset.x0, x1 = +svg.dataset.x1, y0 = +svg.dataset.y0, y1 = +svg.dataset.y1;
     // The frame rectangle gives the plot area on screen (a nested svg's own
@@ -295,28 +305,60 @@ constexpr const char* kScript = R"JS(
       var r = frame.getBoundingClientRect();
       return [Math.min(1, Math.max(0, (ev.clientX - r.left) / r.width)), Math.min(1, Math.max(0, (ev.clientY - r.top) / r.height))];
     }
+    // The view stays inside the data: at most the whole plot, at least
+    // MINV of it, and never shifted past an edge.
+    function clamp() {
+      for (var k = 2; k < 4; ++k) vb[k] = Math.min(G, Math.max(G * MINV, vb[k]));
+      vb[0] = Math.min(G - vb[2], Math.max(0, vb[0]));
+      vb[1] = Math.min(G - vb[3], Math.max(0, vb[1]));
+    }
+    var fig = svg.parentNode, hint = null, hintTimer = 0;
+    function showHint() {
+      if (!hint) { hint = document.createElement('div'); hint.className = 'hint'; hint.textContent = 'Ctrl + wheel or click to zoom'; fig.appendChild(hint); }
+      hint.style.opacity = '1';
+      clearTimeout(hintTimer);
+      hintTimer = setTimeout(function () { hint.style.opacity = '0'; }, 1200);
+    }
+    function activate(on) {
+      if (on && active && active !== svg) active.dispatchEvent(new Event('deactivate'));
+      active = on ? svg : (active === svg ? null : active);
+      svg.classList.toggle('active', on);
+    }
+    svg.addEventListener('deactivate', function () { activate(false); });
+    // Plain wheel over an inactive plot: not ours, the page scrolls.
     svg.addEventListener('wheel', function (ev) {
+      if (!(ev.ctrlKey || ev.metaKey || active === svg)) { showHint(); return; }
       ev.preventDefault();
       var f = frac(ev), k = ev.deltaY > 0 ? 1.25 : 0.8;
-      var nw = vb[2] * k, nh = ev.shiftKey ? vb[3] : vb[3] * k;
+      var nw = Math.min(G, Math.max(G * MINV, vb[2] * k)), nh = ev.shiftKey ? vb[3] : Math.min(G, Math.max(G * MINV, vb[3] * k));
       vb = [vb[0] + f[0] * (vb[2] - nw), vb[1] + f[1] * (vb[3] - nh), nw, nh];
+      clamp();
       draw();
     }, { passive: false });
     var drag = null;
-    svg.addEventListener('mousedown', function (ev) { drag = [ev.clientX, ev.clientY, vb[0], vb[1]]; ev.preventDefault(); });
-    window.addEventListener('mouseup', function () { drag = null; });
+    svg.addEventListener('mousedown', function (ev) { drag = [ev.clientX, ev.clientY, vb[0], vb[1], false]; ev.preventDefault(); });
+    window.addEventListener('mouseup', function (ev) {
+      // A press and release without moving is a click: it arms the wheel.
+      if (drag && !drag[4] && svg.contains(ev.target)) activate(true);
+      drag = null;
+    });
     window.addEventListener('mousemove', function (ev) {
       if (!drag) return;
+      if (ev.clientX !== drag[0] || ev.clientY !== drag[1]) drag[4] = true;
       var r = frame.getBoundingClientRect();
       vb[0] = drag[2] - (ev.clientX - drag[0]) / r.width * vb[2];
       vb[1] = drag[3] - (ev.clientY - drag[1]) / r.height * vb[3];
+      clamp();
       draw();
     });
+    svg.addEventListener('mouseleave', function () { if (!drag) activate(false); });
     svg.addEventListener('dblclick', function () { vb = [0, 0, G, G]; draw(); });
     draw();
     if (area.querySelector('path, polygon')) svg.setAttribute('data-rendered', '1');
     else svg.setAttribute('data-rendered', 'empty');
   }
+  var active = null;
+  window.addEventListener('keydown', function (ev) { if (ev.key === 'Escape' && active) active.dispatchEvent(new Event('deactivate')); });
   var plots = document.querySelectorAll('svg.plot');
   for (var i = 0; i < plots.length; ++i) setup(plots[i]);
   var bars = document.querySelectorAll('svg.bars');
@@ -334,13 +376,22 @@ constexpr const char* kScript = R"JS(
     function near(b, want) { return b.every(function (v, i) { return Math.abs(v - want[i]) < 1e-6 * G; }); }
     function tickText() { return Array.prototype.map.call(p.querySelectorAll('text.tick'), function (t) { return t.textContent; }).join('|'); }
     var before = tickText();
-    p.dispatchEvent(new WheelEvent('wheel', Object.assign({ deltaY: -100 }, at)));  // zoom in by 1/0.8 at the cursor
+    var plain = new WheelEvent('wheel', Object.assign({ deltaY: -100 }, at));
+    p.dispatchEvent(plain);  // no modifier, not armed: the page's, not the plot's
+    steps.push(!plain.defaultPrevented && near(box(), [0, 0, G, G]) ? 'scrolls' : 'scrolls-failed:' + box());
+    p.dispatchEvent(new WheelEvent('wheel', Object.assign({ deltaY: -100, ctrlKey: true }, at)));  // zoom in by 1/0.8 at the cursor
     steps.push(near(box(), [fx * 2000, fy * 2000, 8000, 8000]) ? 'zoom' : 'zoom-failed:' + box());
     steps.push(tickText() !== before ? 'axes' : 'axes-failed');
     p.dispatchEvent(new MouseEvent('mousedown', at));  // drag right by about a tenth of the width
     window.dispatchEvent(new MouseEvent('mousemove', Object.assign({}, at, { clientX: cx + dx })));
     window.dispatchEvent(new MouseEvent('mouseup', at));
-    steps.push(near(box(), [fx * 2000 - dx / r.width * 8000, fy * 2000, 8000, 8000]) ? 'pan' : 'pan-failed:' + box());
+    var px = Math.max(0, fx * 2000 - dx / r.width * 8000);
+    steps.push(near(box(), [px, fy * 2000, 8000, 8000]) ? 'pan' : 'pan-failed:' + box());
+    for (var n = 0; n < 8; ++n) p.dispatchEvent(new WheelEvent('wheel', Object.assign({ deltaY: 100, ctrlKey: true }, at)));
+    steps.push(near(box(), [0, 0, G, G]) ? 'bounded' : 'bounded-failed:' + box());
+    for (var m = 0; m < 60; ++m) p.dispatchEvent(new WheelEvent('wheel', Object.assign({ deltaY: -100, metaKey: true }, at)));
+    var b2 = box();
+    steps.push(Math.abs(b2[2] - G * MINV) < 1e-6 * G && b2[0] >= 0 && b2[0] + b2[2] <= G ? 'narrowest' : 'narrowest-failed:' + b2);
     p.dispatchEvent(new MouseEvent('dblclick', at));
     steps.push(near(box(), [0, 0, G, G]) ? 'reset' : 'reset-failed:' + box());
     document.body.setAttribute('data-selftest', steps.join(' '));
@@ -349,23 +400,28 @@ constexpr const char* kScript = R"JS(
 )JS";
 
 constexpr const char* kStyle = R"CSS(
-body{font:14px/1.4 system-ui,sans-serif;margin:0 24px 40px;color:#222;max-width:1500px}
-h1{font-size:22px}h2{font-size:18px;border-top:2px solid #ccc;padding-top:10px;margin-top:28px}
-nav a{margin-right:10px;white-space:nowrap}
-.figs{display:flex;flex-wrap:wrap;gap:8px 18px}
-.fig{margin:0;width:640px}.fig figcaption{font-weight:600;font-size:13px}
+body{font:14px/1.45 system-ui,-apple-system,"Segoe UI",sans-serif;margin:0 auto;padding:0 28px 48px;color:#1d1d1f;max-width:1400px;background:#fff}
+h1{font-size:24px;margin:22px 0 6px}h2{font-size:18px;border-top:1px solid #c8c8c8;padding-top:12px;margin-top:34px}
+h2 .sub{font-weight:400;color:#555;font-size:15px}
+nav{font-size:12px;margin:8px 0 4px;line-height:1.8}nav a{margin-right:9px;white-space:nowrap;color:#2a5d8f}
+.figs{display:grid;grid-template-columns:repeat(auto-fill,minmax(560px,1fr));gap:14px 22px;margin:10px 0}
+.fig{margin:0;position:relative}.fig figcaption{font-weight:600;font-size:13px;margin-bottom:2px}
 svg.plot,svg.bars{width:100%;height:auto;user-select:none;background:#fff}
-svg.plot{cursor:grab}
-rect.frame{fill:none;stroke:#888}line.grid{stroke:#e4e4e4}text.tick,text.val{font-size:10px;fill:#444}
+svg.plot{cursor:grab;border-radius:2px}svg.plot.active{outline:2px solid #4e79a7;outline-offset:1px}
+.hint{position:absolute;top:26px;right:18px;background:rgba(30,30,30,.78);color:#fff;font-size:11px;padding:3px 7px;border-radius:3px;opacity:0;transition:opacity .3s;pointer-events:none}
+rect.frame{fill:none;stroke:#999}line.grid{stroke:#ececec}text.tick,text.val{font-size:10px;fill:#444}
 text.axlab{font-size:11px;fill:#333}text.lab{font-size:11px}line.ci{stroke:#000;stroke-width:1.2}
 path.ln{fill:none;vector-effect:non-scaling-stroke;stroke-linejoin:round}
-.legend{font-size:11px}.legend span{margin-right:10px;white-space:nowrap}
-.sw{display:inline-block;width:16px;height:0;border-top:2px solid;vertical-align:middle;margin-right:3px}
-.sw.dash{border-top-style:dashed}.sw.band{height:9px;border:none;opacity:.6}
-table{border-collapse:collapse;margin:8px 0;font-size:12px}td,th{border:1px solid #ccc;padding:2px 6px;text-align:left}
-caption{text-align:left;font-weight:600;padding:4px 0}
+.legend{font-size:11px;color:#333}.legend span{margin-right:12px;white-space:nowrap;display:inline-block}
+svg.sw{vertical-align:middle;margin-right:3px}i.sw{display:inline-block;width:16px;height:9px;vertical-align:middle;margin-right:3px;opacity:.6}
+table{border-collapse:collapse;margin:10px 0;font-size:12px;font-variant-numeric:tabular-nums}
+td,th{border-bottom:1px solid #e0e0e0;padding:3px 9px;text-align:left;vertical-align:top}
+td:first-child{white-space:nowrap}
+th{border-bottom:2px solid #999;background:#f6f6f6;font-weight:600}
+tr.outside td{background:#fdecea}tr.baseline td{background:#eef4fa;font-weight:600}tr.failed td{color:#b00}
+caption{text-align:left;font-weight:600;padding:4px 0;font-size:13px}
 #js-errors{display:none;color:#b00;border:1px solid #b00;padding:6px}
-.note{font-size:12px;color:#555;margin:2px 0}
+.note{font-size:12px;color:#555;margin:4px 0}
 )CSS";
 
 }  // namespace
@@ -403,26 +459,42 @@ std::vector<std::size_t> decimate_min_max(const std::vector<double>& x, const st
   return keep;
 }
 
+namespace {
+// Tableau 10 (Tableau's 2016 default palette), in its order.
+constexpr const char* kTableau10[kSeriesColors] = {"#4e79a7", "#f28e2b", "#e15759", "#76b7b2", "#59a14f",
+                                                   "#edc948", "#b07aa1", "#ff9da7", "#9c755f", "#bab0ac"};
+constexpr const char* kDashes[kSeriesDashes] = {"", "6 3", "2 2", "8 3 2 3"};
+}  // namespace
+
+std::string series_color(std::size_t k) { return kTableau10[k % kSeriesColors]; }
+std::string series_dash(std::size_t k) { return kDashes[(k / kSeriesColors) % kSeriesDashes]; }
+
 std::string sim_color(const std::string& sim) {
-  static const char* kPalette[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b",
-                                   "#e377c2", "#17becf", "#bcbd22", "#7f7f7f"};
-  int k = 0;
+  std::size_t k = 0;
   try {
-    k = std::stoi(sim) - 1;
+    k = static_cast<std::size_t>(std::max(0, std::stoi(sim) - 1));
   } catch (...) {
-    k = static_cast<int>(std::hash<std::string>{}(sim) % 10);
+    k = std::hash<std::string>{}(sim);
   }
-  return kPalette[((k % 10) + 10) % 10];
+  return series_color(k);
+}
+
+std::string format_number(double v, int significant) {
+  if (std::isnan(v)) return "";
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.*g", significant, v);
+  return buf;
 }
 
 std::string render_html(const Report& report) {
   std::ostringstream o;
   o << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" << esc(report.title)
-    << "</title><style>" << kStyle << "</style></head><body>\n<h1>" << esc(report.title) << "</h1>\n"
+    << "</title><style>" << kStyle << "</style></head><body data-min-view=\"" << num(kMinViewFraction)
+    << "\">\n<h1>" << esc(report.title) << "</h1>\n"
     << "<pre id=\"js-errors\" data-count=\"0\"></pre>\n";
   for (const Paragraph& p : report.intro) o << "<p>" << esc(p.text) << "</p>\n";
-  o << "<p class=\"note\">Plots: mouse wheel zooms around the cursor (shift + wheel: time axis only), drag pans, "
-       "double-click resets.</p>\n<nav>";
+  o << "<p class=\"note\">Plots: Ctrl (\u2318) + wheel zooms around the cursor, or click a plot and use the wheel "
+       "(shift: time axis only); drag pans; double-click resets. Elsewhere the wheel scrolls the page.</p>\n<nav>";
   for (const Section& s : report.sections) o << "<a href=\"#" << anchor(s.id) << "\">" << esc(s.id) << "</a> ";
   o << "</nav>\n";
   for (const Section& s : report.sections) {
@@ -433,7 +505,7 @@ std::string render_html(const Report& report) {
       if (fig && !in_figs) o << "<div class=\"figs\">";
       if (!fig && in_figs) o << "</div>";
       in_figs = fig;
-      if (const auto* p = std::get_if<Paragraph>(&b)) o << "<p>" << esc(p->text) << "</p>\n";
+      if (const auto* p = std::get_if<Paragraph>(&b)) o << (p->note ? "<p class=\"note\">" : "<p>") << esc(p->text) << "</p>\n";
       else if (const auto* t = std::get_if<Table>(&b)) render_table(o, *t);
       else if (const auto* pl = std::get_if<Plot>(&b)) render_plot(o, *pl);
       else if (const auto* br = std::get_if<Bars>(&b)) render_bars(o, *br);

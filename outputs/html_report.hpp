@@ -12,8 +12,13 @@
 // so the extremes of a long record survive and the page stays small.
 // Coordinates are written as integers on a 0..10000 grid over the data
 // range (resolution 1e-4 of the range). The page's script draws the axes
-// from the current view, zooms with the mouse wheel around the cursor
-// (shift: time axis only), pans by dragging, resets on double-click, sets
+// from the current view. The mouse wheel scrolls the page as anywhere else;
+// Ctrl/Cmd + wheel (or a pinch) zooms a plot around the cursor, and so does
+// the plain wheel after a click on the plot (until the pointer leaves it or
+// Escape); shift zooms the time axis only; drag pans; double-click resets.
+// The view never leaves the data's extent (zooming out stops at the whole
+// plot, panning at its edges) and never gets narrower than kMinViewFraction
+// of it (below that the 1e-4 grid shows as steps). The script sets
 // data-rendered="1" on each plot it has drawn and writes any script error
 // into the element #js-errors (data-count), so a dumped DOM shows both.
 #pragma once
@@ -25,13 +30,15 @@
 namespace sixdof::report {
 
 constexpr int kPlotBuckets = 400;
+// Narrowest view, as a fraction of the data range per axis: 20 grid steps.
+constexpr double kMinViewFraction = 1.0 / 500.0;
 
 struct Line {
   std::string label;
   std::vector<double> x, y;  // equal length; non-finite y breaks the line
   std::string color;         // CSS colour
   double width = 1.2;        // stroke width [px]
-  bool dashed = false;
+  std::string dash;          // SVG stroke-dasharray ("5 3"); empty: solid
 };
 
 struct Band {  // shaded region low(x)..high(x)
@@ -62,10 +69,14 @@ struct Table {
   std::string caption;
   std::vector<std::string> header;
   std::vector<std::vector<std::string>> rows;
+  // Optional, per row: the section id the first cell links to, and a CSS
+  // class for the row ("outside": a verdict outside the family, "baseline").
+  std::vector<std::string> row_link, row_class;
 };
 
 struct Paragraph {
-  std::string text;  // plain text (escaped)
+  std::string text;   // plain text (escaped)
+  bool note = false;  // small print (a legend, a summary of what is not plotted)
 };
 
 using Block = std::variant<Paragraph, Table, Plot, Bars>;
@@ -97,5 +108,17 @@ std::vector<std::size_t> decimate_min_max(const std::vector<double>& x, const st
 // Colour for SIM "01".."06" (and a fallback cycle), sixdof's colour.
 std::string sim_color(const std::string& sim);
 inline constexpr const char* kOursColor = "#000000";
+inline constexpr const char* kOursDash = "6 3";
+
+// The k-th of many series (a sweep's variants): Tableau 10's colours (a
+// fixed qualitative palette, distinguishable by most colour-blind readers
+// except pairs its authors name), then the same colours with the next dash
+// pattern, so 10 x kSeriesDashes series are told apart before any repeats.
+inline constexpr int kSeriesColors = 10, kSeriesDashes = 4;
+std::string series_color(std::size_t k);
+std::string series_dash(std::size_t k);  // "" for the first 10
+
+// A number for the reader: `significant` digits, "" for NaN.
+std::string format_number(double v, int significant = 4);
 
 }  // namespace sixdof::report

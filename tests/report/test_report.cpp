@@ -111,7 +111,7 @@ TEST(Report, PageIsSelfContainedAndEscaped) {
   s.title = "case <b>";
   report::Plot p;
   p.title = "alt";
-  p.lines.push_back({"SIM <1>", {0, 1, 2}, {1, 2, 3}, "#123456", 1.0, false});
+  p.lines.push_back({"SIM <1>", {0, 1, 2}, {1, 2, 3}, "#123456", 1.0, ""});
   s.blocks.push_back(p);
   s.blocks.push_back(report::Table{"cap", {"a"}, {{"x<y"}}});
   r.sections.push_back(s);
@@ -250,17 +250,23 @@ TEST(Report, RendersInHeadlessChromium) {
     const std::string id = dom.substr(at + open.size(), id_end - at - open.size());
     const std::string body = dom.substr(at, close - at);
     ++sections;
-    if (id == "atmos-99") continue;  // the explanation row without a run: a table only
+    if (id == "atmos-99" || id == "overview") continue;  // tables only
     EXPECT_GT(count(body, "data-rendered=\"1\""), 0u) << id;
     EXPECT_GT(count(body, "class=\"tick\""), 0u) << id;
   }
-  EXPECT_EQ(sections, 5u);  // atmos-01, -09, -11, atmos-99 (table only), the MC store's case
+  EXPECT_EQ(sections, 6u);  // the overview, atmos-01, -09, -11, atmos-99 (table only), the MC store's case
+  // The overview comes first and links to each case.
+  EXPECT_LT(dom.find("id=\"overview\""), dom.find("id=\"atmos-01\""));
+  EXPECT_NE(dom.find("<a href=\"#atmos-09\">atmos-09</a>"), std::string::npos);
+  // Axes in quantity and unit, not raw names.
+  EXPECT_NE(dom.find(">altitude MSL [ft]</text>"), std::string::npos);
+  EXPECT_EQ(dom.find(">altitudeMsl_ft</text>"), std::string::npos);
 
   ASSERT_TRUE(fs::exists(png)) << o.output.substr(0, 2000);
   // Zoom, pan and reset, driven by synthetic events on the first plot (index.html#selftest).
   o = run(std::string(chromium) + flags + " --window-size=1400,1000 --dump-dom file://" + index.string() + "#selftest");
   ASSERT_EQ(o.exit_code, 0) << o.output.substr(0, 2000);
-  EXPECT_NE(o.output.find("data-selftest=\"zoom axes pan reset\""), std::string::npos)
+  EXPECT_NE(o.output.find("data-selftest=\"scrolls zoom axes pan bounded narrowest reset\""), std::string::npos)
       << o.output.substr(0, o.output.find("<h1>"));
   EXPECT_NE(o.output.find("id=\"js-errors\" data-count=\"0\""), std::string::npos);
   EXPECT_GT(fs::file_size(png), 50'000u);  // a blank 1400x3000 page compresses to a few KB
@@ -268,5 +274,61 @@ TEST(Report, RendersInHeadlessChromium) {
     fs::copy_file(png, fs::path(keep) / "report.png", fs::copy_options::overwrite_existing);
     fs::copy_file(index, fs::path(keep) / "index.html", fs::copy_options::overwrite_existing);
   }
+  fs::remove_all(dir);
+}
+
+// Real wheel input (trusted events over the DevTools protocol,
+// tests/report/wheel_cdp.py): over a plot the plain wheel scrolls the page
+// and leaves the plot's view alone; Ctrl + wheel zooms the plot and not the
+// page; zooming out stops at the data's extent; after a click the plain
+// wheel zooms.
+TEST(Report, WheelScrollsThePageAndCtrlWheelZoomsWithinTheData) {
+  const char* chromium = "/usr/bin/chromium";
+  if (!fs::exists(chromium)) GTEST_SKIP() << "chromium is not installed (scripts/install-deps.sh installs it)";
+  const fs::path dir = fs::temp_directory_path() / ("sixdof_wheel_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  report::Report r;
+  r.title = "wheel";
+  report::Section s;
+  s.id = "c";
+  s.title = "plots";
+  for (int k = 0; k < 12; ++k) {  // a page several windows tall
+    report::Plot p;
+    p.title = "p" + std::to_string(k);
+    p.x_label = "time [s]";
+    p.y_label = "altitude MSL [ft]";
+    std::vector<double> x, y;
+    for (int i = 0; i <= 200; ++i) {
+      x.push_back(0.1 * i);
+      y.push_back(std::sin(0.1 * i + k));
+    }
+    p.lines.push_back({"l", x, y, "#4e79a7", 1.2, ""});
+    s.blocks.push_back(p);
+  }
+  r.sections.push_back(s);
+  const fs::path page = dir / "index.html";
+  report::write_html_report(page, r);
+  const Outcome o = run("/usr/bin/python3 " + std::string(SIXDOF_TEST_FIXTURES_DIR) + "/../report/wheel_cdp.py " +
+                        chromium + " " + page.string() + " " + (dir / "profile").string());
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  auto value = [&](const std::string& key) {
+    const std::size_t at = o.output.find(key + "=");
+    if (at == std::string::npos) return std::string("<missing " + key + ">");
+    const std::size_t end = o.output.find('\n', at);
+    return o.output.substr(at + key.size() + 1, end - at - key.size() - 1);
+  };
+  const std::string whole = "\"0 0 10000 10000\"";
+  EXPECT_GT(std::stod(value("plain.scroll_after")), std::stod(value("plain.scroll_before"))) << o.output;
+  EXPECT_EQ(value("plain.box_before"), whole) << o.output;
+  EXPECT_EQ(value("plain.box_after"), whole) << o.output;
+  EXPECT_EQ(value("ctrl.scroll_after"), value("ctrl.scroll_before")) << o.output;
+  EXPECT_NE(value("ctrl.box"), whole) << o.output;
+  EXPECT_NE(value("ctrl.box").find(" 8000 8000\""), std::string::npos) << o.output;  // one step of 0.8
+  EXPECT_EQ(value("out.box"), whole) << o.output;  // 20 zoom-outs: never past the data
+  EXPECT_EQ(value("clicked.active"), "true") << o.output;
+  EXPECT_NE(value("clicked.box"), whole) << o.output;
+  EXPECT_EQ(value("clicked.scroll_after"), value("clicked.scroll_before")) << o.output;
+  EXPECT_EQ(value("errors"), "0") << o.output;
   fs::remove_all(dir);
 }

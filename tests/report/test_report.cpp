@@ -46,6 +46,8 @@ TimeHistory series(const std::vector<double>& t, const std::vector<double>& x) {
 const std::string kBin = SIXDOF_BINARY;
 const std::string kData = std::string(" --data ") + SIXDOF_TEST_DATA_DIR;
 const std::string kFixtures = std::string(SIXDOF_TEST_FIXTURES_DIR) + "/report";
+const char* const kChromium = "/usr/bin/chromium";
+using sixdof::test::fresh_temp_dir;
 
 }  // namespace
 
@@ -113,7 +115,7 @@ TEST(Report, PageIsSelfContainedAndEscaped) {
   p.title = "alt";
   p.lines.push_back({"SIM <1>", {0, 1, 2}, {1, 2, 3}, "#123456", 1.0, ""});
   s.blocks.push_back(p);
-  s.blocks.push_back(report::Table{"cap", {"a"}, {{"x<y"}}});
+  s.blocks.push_back(report::Table{"cap", {"a"}, {{"x<y"}}, {}, {}});
   r.sections.push_back(s);
   const std::string html = report::render_html(r);
   EXPECT_EQ(html.find("<b>"), std::string::npos);
@@ -151,11 +153,9 @@ TEST(Report, BadInputIsOneClearError) {
 // End to end: three case runs, a hand-written explanation table and a small
 // Monte-Carlo store, rendered and loaded in headless Chromium.
 TEST(Report, RendersInHeadlessChromium) {
-  const char* chromium = "/usr/bin/chromium";
+  const char* chromium = kChromium;
   if (!fs::exists(chromium)) GTEST_SKIP() << "chromium is not installed (scripts/install-deps.sh installs it)";
-  const fs::path dir = fs::temp_directory_path() / ("sixdof_report_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = fresh_temp_dir("report");
   Outcome o = run(kBin + " run atmos-01 atmos-09 atmos-11 -q -o " + (dir / "out").string() + kData);
   ASSERT_EQ(o.exit_code, 0) << o.output;
   o = run(kBin + " mc " + kFixtures + "/mc.toml -q --threads 2 -o " + (dir / "mc.h5").string() + kData);
@@ -283,11 +283,8 @@ TEST(Report, RendersInHeadlessChromium) {
 // page; zooming out stops at the data's extent; after a click the plain
 // wheel zooms.
 TEST(Report, WheelScrollsThePageAndCtrlWheelZoomsWithinTheData) {
-  const char* chromium = "/usr/bin/chromium";
-  if (!fs::exists(chromium)) GTEST_SKIP() << "chromium is not installed (scripts/install-deps.sh installs it)";
-  const fs::path dir = fs::temp_directory_path() / ("sixdof_wheel_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  if (!fs::exists(kChromium)) GTEST_SKIP() << "chromium is not installed (scripts/install-deps.sh installs it)";
+  const fs::path dir = fresh_temp_dir("wheel");
   report::Report r;
   r.title = "wheel";
   report::Section s;
@@ -310,7 +307,7 @@ TEST(Report, WheelScrollsThePageAndCtrlWheelZoomsWithinTheData) {
   const fs::path page = dir / "index.html";
   report::write_html_report(page, r);
   const Outcome o = run("/usr/bin/python3 " + std::string(SIXDOF_TEST_FIXTURES_DIR) + "/../report/wheel_cdp.py " +
-                        chromium + " " + page.string() + " " + (dir / "profile").string());
+                        kChromium + " " + page.string() + " " + (dir / "profile").string());
   ASSERT_EQ(o.exit_code, 0) << o.output;
   auto value = [&](const std::string& key) {
     const std::size_t at = o.output.find(key + "=");

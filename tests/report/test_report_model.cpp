@@ -31,12 +31,7 @@ TimeHistory one_signal(const std::string& name, const std::string& unit, const s
   return th;
 }
 
-fs::path temp_dir(const std::string& tag) {
-  const fs::path d = fs::temp_directory_path() / ("sixdof_" + tag + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+using sixdof::test::fresh_temp_dir;
 
 }  // namespace
 
@@ -86,7 +81,7 @@ TEST(ReportModel, SignalsBelowTheResolutionFloorAreOneLine) {
 }
 
 TEST(ReportModel, CaseSectionSummarisesUnresolvedSignalsAndTheOverviewCountsVerdicts) {
-  const fs::path dir = temp_dir("report_model");
+  const fs::path dir = fresh_temp_dir("report_model");
   // A case file of our own, with two signals: altitude (resolved) and a
   // latitude at rounding level; no NESC data, so no SIMs.
   report::CaseRun run;
@@ -159,7 +154,7 @@ TEST(ReportModel, OverviewRowOfAComparison) {
 }
 
 TEST(ReportModel, ExplainTableRoundTripsAndRejectsOtherFiles) {
-  const fs::path dir = temp_dir("explain_rt");
+  const fs::path dir = fresh_temp_dir("explain_rt");
   {
     std::ofstream o(dir / "e.csv");
     o << sweeps::kExplainCsvHeader << "\n" << "atmos-09,01,all," << sweeps::csv_field("a, \"b\"") << ",0.5,\n";
@@ -273,7 +268,7 @@ TEST(ReportModel, SweepShowsDeviationsFromTheBaselineWithSettingsOnce) {
 }
 
 TEST(ReportModel, VariantSummaryIsReadByColumnName) {
-  const fs::path dir = temp_dir("summary_csv");
+  const fs::path dir = fresh_temp_dir("summary_csv");
   std::ofstream(dir / "s.summary.csv")
       << "variant,case,integrator,step_s,atmosphere,gravity_direction,constants,recording_lag_frames,sample,status,"
          "message,final_altitudeMsl_ft,signals_inside,signals_outside,worst_signal,worst_deviation_over_tolerance\n"

@@ -1,6 +1,6 @@
 // Shared by the tests that run programs: a shell command's exit code and its
 // standard output and error together, the sixdof executable by its path, and
-// a file's whole text.
+// a file's whole text, a fresh scratch directory.
 #pragma once
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -11,6 +11,8 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+
+#include <unistd.h>
 
 namespace sixdof::test {
 
@@ -39,6 +41,16 @@ inline std::string slurp(const std::filesystem::path& f) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+// An empty directory of this test process under the temp directory
+// (sixdof_<tag>_<pid>), emptied if it was left from an earlier run.
+inline std::filesystem::path fresh_temp_dir(const std::string& tag) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("sixdof_" + tag + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
 }
 
 }  // namespace sixdof::test

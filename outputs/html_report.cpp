@@ -139,7 +139,19 @@ void band(std::ostringstream& o, const Band& b, const Mapper& m) {
     o << "<polygon class=\"band\" points=\"" << pts << "\" fill=\"" << esc(b.color) << "\" fill-opacity=\"0.28\"/>";
 }
 
-void render_plot(std::ostringstream& o, const Plot& p) {
+void render_plot(std::ostringstream& o, const Plot& linear) {
+  // A log plot is drawn as the linear plot of log10 |y|; the script labels
+  // its ticks as powers of ten.
+  Plot logged;
+  const bool log_y = linear.log_floor > 0;
+  if (log_y) {
+    logged = linear;
+    logged.bands.clear();
+    for (Line& l : logged.lines)
+      for (double& v : l.y)
+        if (std::isfinite(v)) v = std::log10(std::max(std::abs(v), linear.log_floor));
+  }
+  const Plot& p = log_y ? logged : linear;
   Mapper m;
   for (const Line& l : p.lines)
     for (std::size_t i = 0; i < l.x.size() && i < l.y.size(); ++i)
@@ -159,7 +171,8 @@ void render_plot(std::ostringstream& o, const Plot& p) {
   o << "<figure class=\"fig\"><figcaption>" << esc(p.title) << "</figcaption>"
     << "<svg class=\"plot\" viewBox=\"0 0 " << kWidth << ' ' << kHeight << "\" data-x0=\"" << num(m.x.lo)
     << "\" data-x1=\"" << num(m.x.hi) << "\" data-y0=\"" << num(m.y.lo) << "\" data-y1=\"" << num(m.y.hi)
-    << "\" data-xlabel=\"" << esc(p.x_label) << "\" data-ylabel=\"" << esc(p.y_label) << "\">"
+    << "\" data-xlabel=\"" << esc(p.x_label) << "\" data-ylabel=\"" << esc(p.y_label) << "\""
+    << (log_y ? " data-ylog=\"1\"" : "") << ">"
     << "<rect class=\"frame\" x=\"" << kLeft << "\" y=\"" << kTop << "\" width=\"" << kAreaW << "\" height=\""
     << kAreaH << "\"/><g class=\"axes\"></g>"
     << "<svg class=\"area\" x=\"" << kLeft << "\" y=\"" << kTop << "\" width=\"" << kAreaW << "\" height=\""
@@ -288,6 +301,18 @@ constexpr const char* kScript = R"JS(
       var xa = x0 + vb[0] / G * (x1 - x0), xb = x0 + (vb[0] + vb[2]) / G * (x1 - x0);
       var yb = y1 - vb[1] / G * (y1 - y0), ya = y1 - (vb[1] + vb[3]) / G * (y1 - y0);
       var tx = ticks(xa, xb, 7), ty = ticks(ya, yb, 5), lx = labeller(tx), ly = labeller(ty);
+      if (svg.dataset.ylog) {
+        // y is log10 |value|: whole decades when the view spans two or more,
+        // else the linear ticks of the exponent, labelled as values.
+        if (yb - ya >= 2) {
+          var st = Math.ceil((yb - ya) / 5), vals = [];
+          for (var e = Math.ceil(ya / st) * st; e <= yb + 1e-9; e += st) vals.push(e);
+          ty = { values: vals, step: st };
+          ly = function (v) { return '1e' + Math.round(v); };
+        } else {
+          ly = function (v) { return Math.pow(10, v).toPrecision(2); };
+        }
+      }
       tx.values.forEach(function (v) {
         var px = L + (v - xa) / (xb - xa) * W;
         axes.appendChild(el('line', { 'class': 'grid', x1: px, x2: px, y1: T, y2: T + H }));

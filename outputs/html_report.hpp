@@ -51,6 +51,9 @@ struct Plot {
   std::string title, x_label, y_label;
   std::vector<Band> bands;  // drawn first
   std::vector<Line> lines;
+  // > 0: the y axis is logarithmic and shows |y|, values below log_floor
+  // (e.g. the resolution floor) drawn at it; bands are not drawn then.
+  double log_floor = 0.0;
 };
 
 // Horizontal bars with confidence whiskers, one row per label and one bar per

@@ -822,7 +822,14 @@ Section sweep_section(const std::string& store_name, const batch::CaseData& d,
                             true});
       continue;
     }
+    // Beside it |difference| on a log axis: the worst variant sets the
+    // linear plot's range, the log plot shows the others' orders of magnitude.
+    Plot lg = p;
+    lg.title = signal_label(s).quantity + ": |difference| from the baseline (log; below the floor drawn at it)";
+    lg.y_label = "|\u0394| " + axis_label(s);
+    lg.log_floor = res.floor;
     sec.blocks.push_back(std::move(p));
+    sec.blocks.push_back(std::move(lg));
   }
   if (!unresolved.empty()) {
     sec.blocks.push_back(Paragraph{"At the store's resolution (not plotted):", true});

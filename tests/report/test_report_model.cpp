@@ -238,9 +238,12 @@ TEST(ReportModel, SweepShowsDeviationsFromTheBaselineWithSettingsOnce) {
             std::string::npos)
       << text;
   EXPECT_NE(text.find("Baseline: variant 5 (integrator rk4, step [s] 0.01)"), std::string::npos) << text;
-  // The latitude is a line; the altitude one plot of the 5 other variants' deviations.
+  // The latitude is a line; the altitude the 5 other variants' deviations.
   EXPECT_NE(text.find("geodetic latitude [deg]: 0 deg for every variant"), std::string::npos) << text;
-  ASSERT_EQ(plots.size(), 1u);
+  ASSERT_EQ(plots.size(), 2u);  // the deviations, linear and |deviation| on a log axis
+  EXPECT_EQ(plots[0]->log_floor, 0.0);
+  EXPECT_EQ(plots[1]->log_floor, reference::resolution_floor(30000.0));
+  EXPECT_EQ(plots[1]->y_label, "|\u0394| altitude MSL [ft]");
   const report::Plot& p = *plots[0];
   EXPECT_EQ(p.y_label, "\u0394 altitude MSL [ft]");
   ASSERT_EQ(p.lines.size(), 5u);

@@ -709,6 +709,11 @@ Section sweep_section(const std::string& store_name, const batch::CaseData& d,
     failed += sv.status == batch::VariantStatus::Failed;
   }
   const SweepAxes axes = sweep_axes(rows);
+  if (ok == 0) {  // nothing to take differences from: the count alone
+    sec.blocks.push_back(Paragraph{std::to_string(rows.size()) + " variants, none successful (" +
+                                   std::to_string(failed) + " failed): no baseline, nothing plotted."});
+    return sec;
+  }
   std::size_t base = 0;
   bool chosen = false;
   if (baseline && std::find(index.begin(), index.end(), *baseline) != index.end()) {
@@ -729,7 +734,8 @@ Section sweep_section(const std::string& store_name, const batch::CaseData& d,
   };
   const std::vector<std::string> base_values = varied_values(base_row);
   sec.blocks.push_back(Paragraph{std::to_string(rows.size()) + " variants, " + std::to_string(ok) + " ok, " +
-                                 std::to_string(failed) + " failed. Varied: " + join(axes.varied, ", ") +
+                                 std::to_string(failed) + " failed. Varied: " +
+                                 (axes.varied.empty() ? std::string("none") : join(axes.varied, ", ")) +
                                  ". Fixed for every variant: " +
                                  (axes.fixed.empty() ? std::string("none") : setting_text(axes.fixed, axes.fixed_values)) +
                                  "."});

@@ -4,7 +4,7 @@ set -euo pipefail
 pkgs=(build-essential cmake pkg-config libeigen3-dev libtbb-dev libhdf5-dev libdeflate-dev libcli11-dev
       libpugixml-dev libtomlplusplus-dev libgtest-dev)
 pkgs+=(liberfa-dev)  # ERFA: time scales, IAU-76/80 Earth orientation, Sun/Moon ephemeris (orbital cases)
-pkgs+=(chromium)     # headless browser for the HTML report test (tests/report)
+pkgs+=(chromium)     # headless browser for the HTML report tests (tests/report; wheel_cdp.py drives it with python3 alone)
 pkgs+=(libopenmpi-dev openmpi-bin)  # optional for the build; batches under mpirun and their tests
 pkgs+=(python3-h5py python3-numpy)  # tests/batch/store_layout_h5py.py reads the store as analysts do
 pkgs+=(clang libclang-rt-14-dev)  # scripts/sanitize.sh and scripts/fuzz.sh: ASan + UBSan builds, libFuzzer

@@ -262,6 +262,12 @@ TEST(ReportModel, SweepShowsDeviationsFromTheBaselineWithSettingsOnce) {
   EXPECT_EQ(table->rows[5][0], "5 (baseline)");
   EXPECT_EQ(table->row_class[5], "baseline");
   EXPECT_EQ(table->row_class[0], "outside");
+  // No successful variant: said, nothing plotted, no error.
+  Sweep failed = s;
+  for (auto& v : failed.variants) v.status = batch::VariantStatus::Failed;
+  const report::Section none = report::sweep_section("sw.h5", failed.data, failed.variants, {}, {}, std::nullopt);
+  ASSERT_EQ(none.blocks.size(), 1u);
+  EXPECT_NE(std::get<report::Paragraph>(none.blocks[0]).text.find("none successful"), std::string::npos);
   // An asked-for baseline wins.
   const report::Section asked = report::sweep_section("sw.h5", s.data, s.variants, s.verdicts, {}, 0);
   for (const report::Block& b : asked.blocks)

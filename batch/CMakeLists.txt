@@ -1,5 +1,5 @@
 add_library(sixdof_batch STATIC case_runner.cpp batch_store.cpp chunk_codec.cpp chunk_journal.cpp store_lock.cpp fault_points.cpp statistics.cpp
-            batch_runner.cpp progress.cpp lane_packs.cpp shards.cpp)
+            batch_runner.cpp progress.cpp lane_packs.cpp shards.cpp case_runs_store.cpp)
 target_include_directories(sixdof_batch PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(sixdof_batch PUBLIC sixdof_core sixdof_sweeps sixdof_reference sixdof_outputs TBB::tbb)
 target_link_libraries(sixdof_batch PRIVATE PkgConfig::LIBDEFLATE)

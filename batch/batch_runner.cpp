@@ -27,6 +27,7 @@
 #include "batch/store_lock.hpp"
 #include "core/scenario/run.hpp"
 #include "outputs/nesc_csv_writer.hpp"
+#include "batch/case_runs_store.hpp"
 #include "reference/catalog.hpp"
 #include "reference/comparison.hpp"
 #include "reference/nesc_csv.hpp"
@@ -163,9 +164,7 @@ std::vector<CaseLayout> probe_layouts(const sweeps::VariantSpec& spec, const std
     }
     const Scenario& s = catalog.find(id);
     layout->record_stride = sweeps::record_stride(spec, s);
-    const long n = std::lround(s.duration_s / s.record_interval_s);
-    for (long k = 0; k <= n; k += static_cast<long>(layout->record_stride))
-      layout->time_s.push_back(static_cast<double>(k) * s.record_interval_s);
+    layout->time_s = record_times_s(s, layout->record_stride);
     layouts.push_back(std::move(*layout));
   }
   return layouts;

@@ -11,6 +11,7 @@
 #include <tbb/parallel_for.h>
 
 #include "batch/case_runner.hpp"
+#include "batch/case_runs_store.hpp"
 #ifdef SIXDOF_HAVE_MPI
 #include "batch/mpi_batch.hpp"
 #endif
@@ -227,6 +228,14 @@ int run_and_report(const CommonOptions& opt, const std::vector<const Scenario*>&
     reference::print_independent_checks(std::cout, checks);
   }
   if (out) {
+    try {
+      // Every case of the check in one store of the batch layout (export, report, h5py).
+      batch::write_case_runs_store(*out / "check.h5", runs,
+                                   {opt.integrator, opt.atmosphere, opt.gravity_direction, "si"}, SIXDOF_VERSION,
+                                   SIXDOF_GIT_REVISION, "# sixdof check: " + sweeps::describe(settings) + "\n");
+    } catch (const std::exception& e) {
+      report_error(e);
+    }
     try {
       write_summary(*out / "summary.csv", cmp);
       if (!checks.empty())

@@ -14,6 +14,7 @@
 #include "core/scenario/orbital_definition.hpp"
 #include "core/scenario/orbital_flight.hpp"
 #include "core/scenario/run.hpp"
+#include "reference/comparison.hpp"
 #include "reference/two_body.hpp"
 
 namespace sixdof::reference {
@@ -145,9 +146,9 @@ std::string integration_words(const RunSettings& s) {
          (info.adaptive ? "tolerances / 2^" + std::to_string(info.order) : "step / 2") + ")";
 }
 
+// The check's settings (step resolved) and how it re-runs a case.
 struct Runs {
-  const Scenario& scenario;
-  RunSettings settings;  // with the step resolved
+  RunSettings settings;
   const fs::path& data_dir;
   RunResult run_with(const Scenario& s, const RunSettings& st) const {
     RunResult r = run_scenario(s, st, data_dir);
@@ -628,7 +629,7 @@ CaseChecks check_orbital_case(const Scenario& scenario, const RunResult& run, co
   const OrbitalDefinition& d = scenario.orbital();
   CaseChecks out;
   out.case_id = scenario.id;
-  const Runs runs{scenario, resolved(scenario, settings), data_dir};
+  const Runs runs{resolved(scenario, settings), data_dir};
 
   bool translation = false, rotation = false, third_bodies = false, drag = false, burns = false, torques = false,
        gradient = false, field = false;
@@ -723,14 +724,6 @@ void print_independent_checks(std::ostream& out, const std::vector<CaseChecks>& 
   out << "\n";
 }
 
-namespace {
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char ch : s) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
-  return q + "\"";
-}
-}  // namespace
 
 void write_independent_checks_csv(std::ostream& out, const std::vector<CaseChecks>& cases) {
   out << "case,check,quantity,value,tolerance,unit,verdict,tolerance_source,note\n";

@@ -416,7 +416,7 @@ int cmd_compare(const CommonOptions& opt, std::vector<std::string> ids, bool all
       report_error(e);
     }
   }
-  reference::print_comparison_table(std::cout, cmp);
+  if (!opt.quiet) reference::print_comparison_table(std::cout, cmp);
   if (out_dir) {
     make_out_dir(*out_dir);
     try {

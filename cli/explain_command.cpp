@@ -175,8 +175,7 @@ int cmd_explain(const CommonOptions& opt, const std::vector<std::string>& ids, b
     write_csv(out / "explain.csv", results);
   }
   write_h5(out / "explain.h5", results);
-  if (!opt.quiet)
-    std::cout << results.size() << " case(s), " << std::fixed << std::setprecision(1)
+  std::cout << results.size() << " case(s), " << std::fixed << std::setprecision(1)
               << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s wall; "
               << (out / "explain.csv").string() << ", " << (out / "explain.h5").string() << "\n";
   return failed ? 1 : 0;

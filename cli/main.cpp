@@ -152,7 +152,8 @@ int main(int argc, char** argv) {
   compare->add_option("cases", cmp_ids, "case ids");
   compare->add_flag("--all", cmp_all, "every runnable case");
   compare->add_option("--results", cmp_results,
-                      "compare these NESC-format CSVs (DIR/<case-id>.csv, e.g. another tool's) instead of running sixdof");
+                      "compare another tool's NESC-format CSVs in DIR (<case-id>.csv or Atmos_02*.csv / Orbit_07C*.csv, any\n"
+                      "  case; SI or English units; docs/comparison.md §9) instead of running sixdof");
   compare->add_option("-o,--out", cmp_out, "write OUT/summary.csv");
   add_common(compare, true);
 

@@ -1,6 +1,7 @@
 // sixdof sensitivity / report (docs/report.md): the command-line shells of
 // the store's sensitivity table (sweeps/store_sensitivity.hpp) and of the
 // HTML report (outputs/report_model.hpp, drawn by outputs/html_report.hpp).
+#include <algorithm>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -27,34 +28,63 @@ int cmd_sensitivity(const SensitivityCommandOptions& s) {
   const fs::path csv = s.out ? fs::path(*s.out) : fs::path(fs::path(s.store).replace_extension("").string() + ".sensitivity.csv");
   sweeps::write_sensitivity_csv(csv, result);
   if (!s.quiet) {
-    std::cout << "Share of variance per dispersed input (SRC^2 where R^2 >= " << sweeps::kLinearR2
-              << ", else first-order index S_i; 95 % bootstrap interval in brackets)\n";
-    std::string last;
+    // The cells first, so that every column is as wide as its widest cell.
+    struct Line {
+      std::string head, signal, time, r2, read;
+      std::vector<std::string> shares;
+      std::string note;  // instead of the numbers
+    };
+    std::vector<Line> lines;
+    std::size_t w_signal = 6, w_time = 5;
+    std::vector<std::size_t> w_param;
+    for (const std::string& p : params) w_param.push_back(p.size());
     for (const sweeps::StoreSensitivityRow& r : rows) {
-      const std::string head = r.case_id + "  " + r.grid;
-      if (head != last) {
-        std::cout << "\n" << head << "\n  " << std::left << std::setw(34) << "signal" << std::setw(9) << "t [s]"
-                  << std::setw(8) << "R^2" << std::setw(6) << "read";
-        for (const std::string& p : params) std::cout << std::setw(26) << p;
-        std::cout << "\n";
-        last = head;
-      }
-      std::cout << "  " << std::left << std::setw(34) << r.signal << std::setw(9) << fmt(r.time_s, 6);
+      Line l{r.case_id + "  " + r.grid, r.signal, fmt(r.time_s, 6), "", "", {}, ""};
       if (!r.apportioned()) {
-        std::cout << (r.resolved ? "no variance\n" : "spread below the resolution floor (rounding noise)\n");
+        l.note = r.resolved ? "no variance" : "spread below the resolution floor (rounding noise)";
+      } else {
+        l.r2 = fmt(r.result.r2.estimate, 3);
+        l.read = r.result.linear() ? "SRC^2" : "S_i";
+        for (const auto& in : r.result.inputs) {
+          std::string cell = "-";
+          if (r.result.linear() && !std::isnan(in.src.estimate)) {
+            const sweeps::Share sq = sweeps::squared_src(in);
+            cell = fmt(sq.value, 3) + " [" + fmt(sq.low, 2) + "," + fmt(sq.high, 2) + "]";
+          } else if (!std::isnan(in.first_order.estimate)) {
+            cell = fmt(in.first_order.estimate, 3) + " [" + fmt(in.first_order.low, 2) + "," +
+                   fmt(in.first_order.high, 2) + "]";
+          }
+          if (l.shares.size() < w_param.size()) w_param[l.shares.size()] = std::max(w_param[l.shares.size()], cell.size());
+          l.shares.push_back(cell);
+        }
+      }
+      w_signal = std::max(w_signal, l.signal.size());
+      w_time = std::max(w_time, l.time.size());
+      lines.push_back(std::move(l));
+    }
+    std::cout << "Share of variance per dispersed input (SRC^2 where R^2 >= " << sweeps::kLinearR2
+              << ", else first-order index S_i; 95 % bootstrap interval in brackets)\n"
+              << "  columns: R^2 of the linear fit; read = which index the shares are\n";
+    std::string last;
+    for (const Line& l : lines) {
+      if (l.head != last) {
+        std::cout << "\n" << l.head << "\n  " << std::left << std::setw(static_cast<int>(w_signal + 2)) << "signal"
+                  << std::setw(static_cast<int>(w_time + 2)) << "t [s]" << std::setw(7) << "R^2" << std::setw(7)
+                  << "read";
+        for (std::size_t k = 0; k < params.size(); ++k)
+          std::cout << std::setw(static_cast<int>(w_param[k] + 2)) << params[k];
+        std::cout << "\n";
+        last = l.head;
+      }
+      std::cout << "  " << std::left << std::setw(static_cast<int>(w_signal + 2)) << l.signal
+                << std::setw(static_cast<int>(w_time + 2)) << l.time;
+      if (!l.note.empty()) {
+        std::cout << l.note << "\n";
         continue;
       }
-      std::cout << std::setw(8) << fmt(r.result.r2.estimate, 3) << std::setw(6) << (r.result.linear() ? "SRC^2" : "S_i");
-      for (const auto& in : r.result.inputs) {
-        std::string cell = "-";
-        if (r.result.linear() && !std::isnan(in.src.estimate)) {
-          const sweeps::Share sq = sweeps::squared_src(in);
-          cell = fmt(sq.value, 3) + " [" + fmt(sq.low, 2) + "," + fmt(sq.high, 2) + "]";
-        } else if (!std::isnan(in.first_order.estimate)) {
-          cell = fmt(in.first_order.estimate, 3) + " [" + fmt(in.first_order.low, 2) + "," + fmt(in.first_order.high, 2) + "]";
-        }
-        std::cout << std::setw(26) << cell;
-      }
+      std::cout << std::setw(7) << l.r2 << std::setw(7) << l.read;
+      for (std::size_t k = 0; k < l.shares.size(); ++k)
+        std::cout << std::setw(static_cast<int>((k < w_param.size() ? w_param[k] : 0) + 2)) << l.shares[k];
       std::cout << "\n";
     }
   }

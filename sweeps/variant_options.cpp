@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "core/scenario/choice_names.hpp"
+
 namespace sixdof::sweeps {
 
 Atmosphere parse_atmosphere_form(const std::string& text) {
@@ -64,12 +66,7 @@ std::string gravity_direction_name(GravityDirection d) {
   return "?";
 }
 
-std::string gravity_direction_names() {
-  std::string out;
-  for (GravityDirection d : kGravityDirections)
-    out += (out.empty() ? "" : " | ") + gravity_direction_name(d);
-  return out;
-}
+std::string gravity_direction_names() { return choice_names(kGravityDirections, gravity_direction_name); }
 
 GravityDirection parse_gravity_direction(const std::string& text) {
   for (GravityDirection d : kGravityDirections)

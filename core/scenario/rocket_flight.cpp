@@ -4,6 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/scenario/choice_names.hpp"
 #include "core/recording/signals.hpp"
 
 namespace sixdof {
@@ -17,11 +18,7 @@ const char* inertia_rate_term_name(InertiaRateTerm k) {
   return "?";
 }
 
-std::string inertia_rate_term_names() {
-  std::string out;
-  for (InertiaRateTerm k : kInertiaRateTerms) out += (out.empty() ? "" : " | ") + std::string(inertia_rate_term_name(k));
-  return out;
-}
+std::string inertia_rate_term_names() { return choice_names(kInertiaRateTerms, inertia_rate_term_name); }
 
 InertiaRateTerm inertia_rate_term_from_name(std::string_view name) {
   for (InertiaRateTerm k : kInertiaRateTerms)

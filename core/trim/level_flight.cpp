@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/scenario/choice_names.hpp"
+
 namespace sixdof {
 
 std::string_view trim_definition_name(TrimDefinition d) {
@@ -15,11 +17,7 @@ std::string_view trim_definition_name(TrimDefinition d) {
   return "?";
 }
 
-std::string trim_definition_names() {
-  std::string out;
-  for (TrimDefinition d : kTrimDefinitions) out += (out.empty() ? "" : " | ") + std::string(trim_definition_name(d));
-  return out;
-}
+std::string trim_definition_names() { return choice_names(kTrimDefinitions, trim_definition_name); }
 
 TrimDefinition trim_definition_from_name(std::string_view name) {
   for (TrimDefinition d : kTrimDefinitions)

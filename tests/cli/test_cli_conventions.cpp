@@ -4,6 +4,9 @@
 // revision; option lists in help come from the code's tables.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <filesystem>
 #include <string>
 
 #include "../support/shell.hpp"
@@ -90,4 +93,23 @@ TEST(NearestName, SuggestsOnlyLikelyTypos) {
   EXPECT_EQ(nearest_name("--integratr", {"--integrator", "--step"}), "--integrator");
   EXPECT_FALSE(nearest_name("frobnicate", {"cases", "run", "ic"}).has_value());
   EXPECT_FALSE(nearest_name("x", {}).has_value());
+}
+
+// -q: only errors and the final summary line(s), for every command that runs cases.
+TEST(CliConventions, QuietPrintsOnlyTheFinalSummary) {
+  const std::string data = std::string(" --data ") + SIXDOF_TEST_DATA_DIR;
+  const std::string out = "/tmp/sixdof_quiet_" + std::to_string(::getpid());
+  const Outcome run = run_cli("run atmos-01 -q -o " + out + data);
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_EQ(count(run.output, "\n"), 1u) << run.output;
+  EXPECT_NE(run.output.find("1 case(s)"), std::string::npos) << run.output;
+  const Outcome cmp = run_cli("compare atmos-01 -q" + data);
+  EXPECT_EQ(cmp.exit_code, 0) << cmp.output;
+  EXPECT_EQ(cmp.output.find("Case atmos-01"), std::string::npos) << cmp.output;
+  EXPECT_NE(cmp.output.find("signals inside the family"), std::string::npos) << cmp.output;
+  EXPECT_LE(count(cmp.output, "\n"), 2u) << cmp.output;
+  const Outcome results = run_cli("compare atmos-01 -q --results " + out + data);
+  EXPECT_EQ(results.exit_code, 0) << results.output;
+  EXPECT_EQ(count(results.output, "\n"), 1u) << results.output;
+  std::filesystem::remove_all(out);
 }

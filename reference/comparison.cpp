@@ -433,7 +433,7 @@ void print_comparison_table(std::ostream& out, const std::vector<CaseComparison>
   for (const CaseComparison& cc : cases) {
     out << "Case " << cc.case_id;
     if (!cc.has_reference) {
-      out << ": no reference\n\n";
+      out << ": no reference (no SIM files for it in the data directory): no verdict, and no other check of it here\n\n";
       continue;
     }
     out << ": inside " << cc.count(V::Inside) << ", outside " << cc.count(V::Outside)

@@ -52,6 +52,7 @@ if(NOT SIXDOF_GIT_REVISION)
   set(SIXDOF_GIT_REVISION "unknown")
 endif()
 
+add_subdirectory(io)  # shared I/O layer, used by reference, outputs, sweeps, batch and cli
 add_subdirectory(core)
 add_subdirectory(reference)
 add_subdirectory(outputs)

@@ -1,7 +1,7 @@
 add_library(sixdof_batch STATIC case_runner.cpp batch_store.cpp chunk_codec.cpp chunk_journal.cpp store_lock.cpp fault_points.cpp statistics.cpp
             batch_runner.cpp progress.cpp lane_packs.cpp shards.cpp)
 target_include_directories(sixdof_batch PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(sixdof_batch PUBLIC sixdof_core sixdof_sweeps sixdof_reference sixdof_outputs TBB::tbb)
+target_link_libraries(sixdof_batch PUBLIC sixdof_core sixdof_io sixdof_sweeps sixdof_reference sixdof_outputs TBB::tbb)
 target_link_libraries(sixdof_batch PRIVATE PkgConfig::LIBDEFLATE)
 # HDF5 stays private to the store.
 target_include_directories(sixdof_batch PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})

@@ -26,7 +26,7 @@
 #include "batch/statistics.hpp"
 #include "batch/store_lock.hpp"
 #include "core/scenario/run.hpp"
-#include "outputs/nesc_csv_writer.hpp"
+#include "io/atomic_file.hpp"
 #include "reference/catalog.hpp"
 #include "reference/comparison.hpp"
 #include "reference/nesc_csv.hpp"
@@ -64,15 +64,6 @@ Finished run_one(const sweeps::VariantSpec& spec, const sweeps::Variant& v, cons
 std::string host_name() {
   char buf[256] = {};
   return gethostname(buf, sizeof buf - 1) == 0 ? buf : "?";
-}
-
-// The summaries go through the same atomic protocol as every output
-// (outputs/nesc_csv_writer.hpp): "<file>.tmp", fsync, rename; a full disk
-// is one error naming the file and the OS reason.
-void write_text_atomically(const fs::path& file, const std::string& text) {
-  sixdof::detail::write_atomically(file, "summary", [&](int fd, const std::string& description) {
-    sixdof::detail::write_all_to_fd(fd, text.data(), text.size(), "summary", description);
-  });
 }
 
 std::string grid_key(const VariantRow& r) {
@@ -220,8 +211,8 @@ BatchReport run_batch(const sweeps::VariantSpec& spec, const reference::Catalog&
   };
   auto save_summaries = [&](const std::pair<std::string, std::string>& texts) {
     fault_point("summaries");
-    write_text_atomically(report.summary_csv, texts.first);
-    if (!report.stats_csv.empty()) write_text_atomically(report.stats_csv, texts.second);
+    io::write_file_atomically(report.summary_csv, texts.first, "summary");  // one error naming the file on a full disk
+    if (!report.stats_csv.empty()) io::write_file_atomically(report.stats_csv, texts.second, "summary");
   };
 
   std::optional<BatchStore> store;
@@ -521,11 +512,11 @@ std::string monte_carlo_statistics_csv(const StoreReader& store, Progress* progr
 
 void write_variant_summary(const fs::path& store, const fs::path& data_dir, const reference::Catalog& catalog,
                            const fs::path& csv) {
-  write_text_atomically(csv, variant_summary_csv(StoreReader(store), data_dir, catalog, nullptr));
+  io::write_file_atomically(csv, variant_summary_csv(StoreReader(store), data_dir, catalog, nullptr), "summary");
 }
 
 void write_monte_carlo_statistics(const fs::path& store, const fs::path& csv) {
-  write_text_atomically(csv, monte_carlo_statistics_csv(StoreReader(store), nullptr));
+  io::write_file_atomically(csv, monte_carlo_statistics_csv(StoreReader(store), nullptr), "summary");
 }
 
 }  // namespace sixdof::batch

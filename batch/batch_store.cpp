@@ -19,6 +19,8 @@
 #include "batch/chunk_codec.hpp"
 #include "batch/chunk_journal.hpp"
 #include "batch/fault_points.hpp"
+#include "io/atomic_file.hpp"
+#include "io/hdf5_handles.hpp"
 
 namespace sixdof::batch {
 namespace fs = std::filesystem;
@@ -34,73 +36,14 @@ constexpr const char* kFormat = "sixdof-batch-2";
 constexpr std::size_t kChunkBytes = 1024 * 1024;
 constexpr std::size_t kMaxRowsPerChunk = 8;
 
-// Owns one HDF5 identifier.
-class Id {
- public:
-  Id() = default;
-  Id(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
-  Id(const Id&) = delete;
-  Id& operator=(const Id&) = delete;
-  Id(Id&& o) noexcept : id_(o.id_), close_(o.close_) { o.id_ = -1; }
-  Id& operator=(Id&& o) noexcept {
-    reset();
-    id_ = o.id_;
-    close_ = o.close_;
-    o.id_ = -1;
-    return *this;
-  }
-  ~Id() { reset(); }
-  void reset() {
-    if (id_ >= 0 && close_) {
-      close_(id_);
-      H5Eclear2(H5E_DEFAULT);
-    }
-    id_ = -1;
-  }
-  // Closes now and returns the result (H5Fclose is where data reach the disk).
-  herr_t close() {
-    herr_t s = 0;
-    if (id_ >= 0 && close_) s = close_(id_);
-    id_ = -1;
-    return s;
-  }
-  hid_t get() const { return id_; }
-
- private:
-  hid_t id_ = -1;
-  herr_t (*close_)(hid_t) = nullptr;
-};
-
-// Why the last HDF5 call failed: the operating system's reason when the
-// file driver reports one ("No space left on device"), else HDF5's own
-// innermost message. Clears the error stack.
-std::string hdf5_reason() {
-  struct Walk {
-    std::string api_level, os;
-  } w;
-  auto cb = [](unsigned n, const H5E_error2_t* e, void* data) -> herr_t {
-    auto* walk = static_cast<Walk*>(data);
-    const std::string desc = e->desc ? e->desc : "";
-    if (n == 0) walk->api_level = desc;
-    const auto at = desc.find("error message = '");
-    if (at != std::string::npos) {
-      const auto from = at + std::strlen("error message = '");
-      walk->os = desc.substr(from, desc.find('\'', from) - from);
-    }
-    return 0;
-  };
-  H5Ewalk2(H5E_DEFAULT, H5E_WALK_DOWNWARD, cb, &w);
-  H5Eclear2(H5E_DEFAULT);
-  if (!w.os.empty()) return w.os;
-  return w.api_level.empty() ? "HDF5 error" : w.api_level;
-}
+using Id = io::h5::Handle;
 
 // Error reporting: every failure names the file, the operation and the reason.
 struct Api {
   std::string file;
-  explicit Api(std::string f) : file(std::move(f)) { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+  explicit Api(std::string f) : file(std::move(f)) { io::h5::quiet_errors(); }
   [[noreturn]] void fail(const std::string& what) const { throw StoreError(file + ": " + what); }
-  [[noreturn]] void fail_hdf5(const std::string& what) const { fail(what + " failed: " + hdf5_reason()); }
+  [[noreturn]] void fail_hdf5(const std::string& what) const { fail(what + " failed: " + io::h5::error_reason()); }
   hid_t id(hid_t v, const std::string& what) const {
     if (v < 0) fail_hdf5(what);
     return v;
@@ -604,15 +547,13 @@ std::vector<long> apply_journal(const Journal& j, View& v) {
   return record_of_chunk;
 }
 
-std::string os_error_text(int err) { return std::strerror(err); }
-
 void fsync_path(const fs::path& p, const std::string& what) {
   const int fd = ::open(p.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) throw StoreError(p.string() + ": cannot open " + what + " to sync it: " + os_error_text(errno));
+  if (fd < 0) throw StoreError(p.string() + ": cannot open " + what + " to sync it: " + io::errno_text(errno));
   const int r = ::fsync(fd);
   const int err = errno;
   ::close(fd);
-  if (r != 0 && err != EINVAL && err != EROFS) throw StoreError(p.string() + ": cannot sync " + what + ": " + os_error_text(err));
+  if (r != 0 && err != EINVAL && err != EROFS) throw StoreError(p.string() + ": cannot sync " + what + ": " + io::errno_text(err));
 }
 
 // Renames `from` over `to` and makes the rename durable.
@@ -621,14 +562,9 @@ void rename_into_place(const fs::path& from, const fs::path& to) {
   if (::rename(from.c_str(), to.c_str()) != 0) {
     const int err = errno;
     ::unlink(from.c_str());
-    throw StoreError(to.string() + ": cannot rename " + from.string() + " into place: " + os_error_text(err));
+    throw StoreError(to.string() + ": cannot rename " + from.string() + " into place: " + io::errno_text(err));
   }
-  const fs::path dir = to.parent_path().empty() ? fs::path(".") : to.parent_path();
-  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (fd >= 0) {
-    ::fsync(fd);
-    ::close(fd);
-  }
+  io::fsync_directory_best_effort(to);
 }
 
 // Refuses early, with the numbers, when the file system cannot hold `bytes`
@@ -661,7 +597,7 @@ void build_and_rename(const Api& api, const fs::path& tmp, const fs::path& file,
       throw;
     }
     if (fid.close() < 0) {
-      const std::string why = hdf5_reason();
+      const std::string why = io::h5::error_reason();
       ::unlink(tmp.c_str());
       api.fail("writing " + tmp.string() + " failed: " + why);
     }

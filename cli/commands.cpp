@@ -18,6 +18,7 @@
 #include "core/scenario/aircraft_flight.hpp"
 #include "core/vehicle/daveml/model.hpp"
 #include "core/scenario/initial_report.hpp"
+#include "io/atomic_file.hpp"
 #include "outputs/hdf5_store.hpp"
 #include "outputs/initial_conditions_writer.hpp"
 #include "outputs/nesc_csv_writer.hpp"
@@ -121,24 +122,13 @@ Tally tally(const std::vector<reference::CaseComparison>& cmp) {
   return t;
 }
 
-// Writes `file` through a temporary and a rename, so that a full disk or a
-// kill never leaves a half-written summary.
+// Writes `file` through a temporary and a rename (io/atomic_file.hpp), so
+// that a full disk or a kill never leaves a half-written summary.
 template <class Write>
 void write_atomically(const fs::path& file, Write write) {
-  const fs::path tmp = file.string() + ".tmp";
-  {
-    std::ofstream o(tmp);
-    write(o);
-    o.flush();
-    if (!o) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw std::runtime_error(file.string() + ": cannot write summary (disk full or unwritable directory?)");
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, file, ec);
-  if (ec) throw std::runtime_error(file.string() + ": cannot rename the summary into place: " + ec.message());
+  std::ostringstream o;
+  write(o);
+  io::write_file_atomically(file, o.str(), "summary");
 }
 
 void write_summary(const fs::path& file, const std::vector<reference::CaseComparison>& cmp) {
@@ -415,7 +405,7 @@ int cmd_compare(const CommonOptions& opt, std::vector<std::string> ids, bool all
       std::ostringstream columns;
       reference::write_results_columns_csv(columns, read);
       const std::string text = columns.str();
-      detail::write_file_atomically(fs::path(*out_dir) / "results_columns.csv", text.data(), text.size(),
+      io::write_file_atomically(fs::path(*out_dir) / "results_columns.csv", text.data(), text.size(),
                                     "compare --results");
     } catch (const std::exception& e) {
       report_error(e);

@@ -4,12 +4,12 @@
 // did) and OUT/explain.h5 at the end.
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
 
 #include "cli/commands.hpp"
+#include "io/atomic_file.hpp"
 #include "outputs/hdf5_store.hpp"
 #include "reference/catalog.hpp"
 #include "reference/data_dir.hpp"
@@ -21,14 +21,9 @@ namespace fs = std::filesystem;
 namespace {
 
 void write_csv(const fs::path& file, const std::vector<sweeps::CaseExplanation>& cases) {
-  const fs::path tmp = file.string() + ".tmp";
-  {
-    std::ofstream o(tmp);
-    sweeps::write_explain_csv(o, cases);
-    o.flush();
-    if (!o) throw std::runtime_error(file.string() + ": cannot write the explanation table");
-  }
-  fs::rename(tmp, file);
+  std::ostringstream o;
+  sweeps::write_explain_csv(o, cases);
+  io::write_file_atomically(file, o.str(), "explain");
 }
 
 H5Column text(const std::string& name, std::vector<std::string> v) {

@@ -64,7 +64,7 @@ int cmd_ic(const CommonOptions& opt, const IcCommandOptions& ic) {
     std::cout << text;
     return 0;
   }
-  detail::write_file_atomically(*ic.out_file, text.data(), text.size(), "sixdof ic");
+  io::write_file_atomically(*ic.out_file, text.data(), text.size(), "sixdof ic");
   if (!opt.quiet) std::cerr << ic.case_id << ": initial conditions -> " << *ic.out_file << "\n";
   return 0;
 }

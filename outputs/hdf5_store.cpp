@@ -1,46 +1,15 @@
 #include "outputs/hdf5_store.hpp"
 
-#include <hdf5.h>
-
-#include <algorithm>
 #include <set>
 #include <sstream>
 #include <stdexcept>
+
+#include "io/hdf5_handles.hpp"
 
 namespace sixdof {
 namespace {
 
 // ---------------------------------------------------------------- errors
-
-// Text of the current HDF5 error stack of this thread: the API-level entry
-// and, if different, the innermost one in brackets (e.g. "... errno = 2,
-// error message = 'No such file or directory'"). Clears the stack. Must be
-// called right after the failing call (every HDF5 API call resets the stack
-// on entry). H5E_WALK_DOWNWARD starts at the API function.
-struct ErrorWalk {
-  std::string api_level;
-  std::string innermost;
-};
-
-herr_t collect_error(unsigned n, const H5E_error2_t* e, void* data) {
-  auto* w = static_cast<ErrorWalk*>(data);
-  std::string text;
-  if (e->func_name) text += std::string(e->func_name) + "(): ";
-  text += e->desc ? e->desc : "(no description)";
-  std::replace(text.begin(), text.end(), '\n', ' ');  // sec2 messages embed ctime()
-  if (n == 0) w->api_level = text;
-  w->innermost = text;
-  return 0;
-}
-
-std::string hdf5_error_text() {
-  ErrorWalk w;
-  H5Ewalk2(H5E_DEFAULT, H5E_WALK_DOWNWARD, collect_error, &w);
-  H5Eclear2(H5E_DEFAULT);
-  if (w.api_level.empty()) return "unknown HDF5 error";
-  if (w.innermost == w.api_level) return w.api_level;
-  return w.api_level + " [" + w.innermost + "]";
-}
 
 // Context of one public call, used to phrase every error the same way.
 struct Ctx {
@@ -48,7 +17,7 @@ struct Ctx {
   std::filesystem::path file;  // the name the caller gave
 
   [[noreturn]] void fail(const std::string& operation) const {
-    throw OutputError(api + ": " + operation + " failed for '" + file.string() + "': " + hdf5_error_text());
+    throw OutputError(api + ": " + operation + " failed for '" + file.string() + "': " + io::h5::error_text());
   }
   hid_t check_id(hid_t id, const std::string& operation) const {
     if (id < 0) fail(operation);
@@ -61,52 +30,9 @@ struct Ctx {
 
 // ------------------------------------------------------------ handles
 
-class Handle {
- public:
-  using Closer = herr_t (*)(hid_t);
-  Handle() = default;
-  Handle(hid_t id, Closer closer) : id_(id), closer_(closer) {}
-  Handle(const Handle&) = delete;
-  Handle& operator=(const Handle&) = delete;
-  Handle(Handle&& o) noexcept : id_(o.id_), closer_(o.closer_) { o.id_ = H5I_INVALID_HID; }
-  Handle& operator=(Handle&& o) noexcept {
-    if (this != &o) {
-      reset();
-      id_ = o.id_;
-      closer_ = o.closer_;
-      o.id_ = H5I_INVALID_HID;
-    }
-    return *this;
-  }
-  ~Handle() { reset(); }
-  hid_t get() const { return id_; }
-  // Closes now and reports the status (H5Fclose is where buffered data
-  // reach the disk, so its result matters).
-  herr_t close() {
-    herr_t s = 0;
-    if (id_ >= 0 && closer_) s = closer_(id_);
-    id_ = H5I_INVALID_HID;
-    return s;
-  }
-
- private:
-  void reset() {
-    if (id_ >= 0 && closer_) {
-      closer_(id_);
-      H5Eclear2(H5E_DEFAULT);  // a failing close during unwinding must not leak into later messages
-    }
-    id_ = H5I_INVALID_HID;
-  }
-  hid_t id_ = H5I_INVALID_HID;
-  Closer closer_ = nullptr;
-};
+using io::h5::Handle;
 
 Handle plist(const Ctx& c, hid_t cls, const char* what) { return Handle(c.check_id(H5Pcreate(cls), what), H5Pclose); }
-
-void quiet_hdf5() {
-  // Per thread in thread-safe builds, hence on every entry point.
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-}
 
 Handle file_access_plist(const Ctx& c, bool in_memory) {
   Handle fapl = plist(c, H5P_FILE_ACCESS, "creating the file-access property list");
@@ -338,7 +264,7 @@ namespace detail {
 
 std::vector<unsigned char> time_history_h5_image(const TimeHistory& th, const RootAttributes& root_attributes,
                                                  const std::filesystem::path& label) {
-  quiet_hdf5();
+  io::h5::quiet_errors();
   validate_for_h5(th, root_attributes, label.string());
   const Ctx c{"write_time_history_h5", label};
   require_deflate(c);
@@ -350,11 +276,11 @@ std::vector<unsigned char> time_history_h5_image(const TimeHistory& th, const Ro
 void write_time_history_h5(const std::filesystem::path& file, const TimeHistory& th,
                            const RootAttributes& root_attributes) {
   const std::vector<unsigned char> image = detail::time_history_h5_image(th, root_attributes, file);
-  detail::write_file_atomically(file, image.data(), image.size(), "write_time_history_h5");
+  io::write_file_atomically(file, image.data(), image.size(), "write_time_history_h5");
 }
 
 TimeHistory read_time_history_h5(const std::filesystem::path& file) {
-  quiet_hdf5();
+  io::h5::quiet_errors();
   const Ctx c{"read_time_history_h5", file};
   Handle f = open_for_reading(c);
   htri_t has = H5Lexists(f.get(), "signals", H5P_DEFAULT);
@@ -397,7 +323,7 @@ TimeHistory read_time_history_h5(const std::filesystem::path& file) {
 }
 
 RootAttributes read_root_attributes_h5(const std::filesystem::path& file) {
-  quiet_hdf5();
+  io::h5::quiet_errors();
   const Ctx c{"read_root_attributes_h5", file};
   Handle f = open_for_reading(c);
   Handle root(c.check_id(H5Gopen2(f.get(), "/", H5P_DEFAULT), "opening the root group"), H5Gclose);
@@ -465,7 +391,7 @@ void write_text_dataset(const Ctx& c, hid_t group, const std::string& name, cons
 
 void write_groups_h5(const std::filesystem::path& file, const RootAttributes& root_attributes,
                      const std::vector<H5Group>& groups) {
-  quiet_hdf5();
+  io::h5::quiet_errors();
   const Ctx c{"write_groups_h5", file};
   require_deflate(c);
   std::set<std::string> paths;
@@ -513,11 +439,11 @@ void write_groups_h5(const std::filesystem::path& file, const RootAttributes& ro
     if (H5Fget_file_image(f.get(), image.data(), image.size()) < 0) c.fail("copying the file image");
     c.check(f.close(), "closing the file");
   }
-  detail::write_file_atomically(file, image.data(), image.size(), "write_groups_h5");
+  io::write_file_atomically(file, image.data(), image.size(), "write_groups_h5");
 }
 
 H5Group read_group_h5(const std::filesystem::path& file, const std::string& path) {
-  quiet_hdf5();
+  io::h5::quiet_errors();
   const Ctx c{"read_group_h5", file};
   Handle f = open_for_reading(c);
   htri_t has = H5Lexists(f.get(), path.c_str(), H5P_DEFAULT);

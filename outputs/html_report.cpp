@@ -544,7 +544,7 @@ std::string render_html(const Report& report) {
 
 void write_html_report(const std::filesystem::path& file, const Report& report) {
   const std::string html = render_html(report);
-  detail::write_file_atomically(file, html.data(), html.size(), "write_html_report");
+  io::write_file_atomically(file, html.data(), html.size(), "write_html_report");
 }
 
 }  // namespace sixdof::report

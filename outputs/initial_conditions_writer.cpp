@@ -1,13 +1,12 @@
 #include "outputs/initial_conditions_writer.hpp"
 
-#include <array>
-#include <charconv>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
 
 #include "core/math/units.hpp"
+#include "io/csv.hpp"
 #include "outputs/nesc_csv_writer.hpp"
 
 namespace sixdof {
@@ -29,9 +28,7 @@ struct Item {
 // Shortest text that reads back to the same double; always a float literal.
 std::string number(double v) {
   if (!std::isfinite(v)) return std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
-  std::array<char, 32> buf{};
-  const auto res = std::to_chars(buf.data(), buf.data() + buf.size(), v);
-  std::string s(buf.data(), res.ptr);
+  std::string s = io::shortest_number(v);
   if (s.find_first_of(".e") == std::string::npos) s += ".0";
   return s;
 }
@@ -289,7 +286,7 @@ std::string initial_conditions_text(const InitialStateReport& report, InitialCon
 
 void write_initial_conditions_toml(const std::filesystem::path& file, const InitialStateReport& report) {
   const std::string text = as_toml(report);
-  detail::write_file_atomically(file, text.data(), text.size(), "write");
+  io::write_file_atomically(file, text.data(), text.size(), "write");
 }
 
 }  // namespace sixdof

@@ -11,6 +11,7 @@
 
 #include "batch/batch_runner.hpp"
 #include "core/integrators/steppers.hpp"
+#include "io/csv.hpp"
 #include "outputs/signal_labels.hpp"
 #include "reference/nesc_csv.hpp"
 #include "sweeps/store_sensitivity.hpp"
@@ -240,7 +241,7 @@ std::map<std::string, std::vector<StatsRow>> read_stats(const fs::path& store, c
     throw std::invalid_argument(csv.string() + ":1: not a sixdof statistics file (header '" + line + "')");
   std::map<std::string, std::vector<StatsRow>> out;
   for (std::size_t n = 2; std::getline(in, line); ++n) {
-    const std::vector<std::string> f = sweeps::split_csv_record(line);
+    const std::vector<std::string> f = io::split_csv_record(line);
     if (f.size() != 11) throw std::invalid_argument(csv.string() + ":" + std::to_string(n) + ": expected 11 fields");
     try {
       out[f[0] + "|" + f[1] + "|" + f[2]].push_back(
@@ -598,7 +599,7 @@ std::map<std::size_t, VariantVerdict> read_variant_summary(const fs::path& csv) 
   if (!in) throw std::invalid_argument(csv.string() + ": cannot open the variant summary");
   std::string line;
   std::getline(in, line);
-  const std::vector<std::string> head = sweeps::split_csv_record(line);
+  const std::vector<std::string> head = io::split_csv_record(line);
   auto col = [&](const std::string& name) {
     const auto it = std::find(head.begin(), head.end(), name);
     return it == head.end() ? -1L : static_cast<long>(it - head.begin());
@@ -610,7 +611,7 @@ std::map<std::size_t, VariantVerdict> read_variant_summary(const fs::path& csv) 
   std::map<std::size_t, VariantVerdict> out;
   for (std::size_t n = 2; std::getline(in, line); ++n) {
     if (line.empty()) continue;
-    const std::vector<std::string> f = sweeps::split_csv_record(line);
+    const std::vector<std::string> f = io::split_csv_record(line);
     auto at = [&](long c) { return c >= 0 && static_cast<std::size_t>(c) < f.size() ? f[static_cast<std::size_t>(c)] : std::string(); };
     VariantVerdict v;
     v.status = at(cs);

@@ -17,4 +17,4 @@ target_include_directories(sixdof_reference PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_features(sixdof_reference PUBLIC cxx_std_20)
 
 # The scenario catalog reader (toml++ stays private to catalog.cpp).
-target_link_libraries(sixdof_reference PUBLIC sixdof_core PRIVATE PkgConfig::TOMLPP)
+target_link_libraries(sixdof_reference PUBLIC sixdof_core sixdof_io PRIVATE PkgConfig::TOMLPP)

@@ -1,13 +1,13 @@
 #include "reference/comparison.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
 
+#include "io/csv.hpp"
 #include "reference/nesc_csv.hpp"
 
 namespace sixdof::reference {
@@ -255,12 +255,7 @@ std::vector<Member> members_of(const std::string& name, const std::vector<Sorted
   return members;
 }
 
-std::string number(double v) {
-  if (std::isnan(v)) return {};
-  char buf[64];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, res.ptr);
-}
+std::string number(double v) { return std::isnan(v) ? std::string() : io::shortest_number(v); }
 
 std::string sci(double v, int width) {
   char buf[64];
@@ -272,16 +267,6 @@ std::string sci(double v, int width) {
 }
 
 }  // namespace
-
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  return out + "\"";
-}
 
 double resolution_floor(double max_abs) { return kRelativeFloor * max_abs + kAbsoluteFloor; }
 
@@ -407,15 +392,15 @@ void write_summary_csv(std::ostream& out, const std::vector<CaseComparison>& cas
          "family_spread,tolerance,verdict,floor,dev_from_median,grid_points,uncovered\n";
   for (const CaseComparison& cc : cases) {
     if (!cc.has_reference) {
-      out << csv_field(cc.case_id) << ",,,,,,,,,,,no reference,,,,\n";
+      out << io::csv_field(cc.case_id) << ",,,,,,,,,,,no reference,,,,\n";
       continue;
     }
     for (const SignalComparison& sc : cc.signals)
       for (const SimDeviation& sd : sc.sims)
-        out << csv_field(cc.case_id) << ',' << csv_field(sc.signal) << ',' << csv_field(sc.unit)
-            << ',' << csv_field(sd.sim) << ',' << number(sd.max_abs_dev) << ','
+        out << io::csv_field(cc.case_id) << ',' << io::csv_field(sc.signal) << ',' << io::csv_field(sc.unit)
+            << ',' << io::csv_field(sd.sim) << ',' << number(sd.max_abs_dev) << ','
             << number(sd.t_at_max) << ',' << (sd.agreeing ? 1 : 0) << ','
-            << csv_field(sc.nearest_sim) << ',' << number(sc.nearest_dev) << ','
+            << io::csv_field(sc.nearest_sim) << ',' << number(sc.nearest_dev) << ','
             << number(sc.family_spread) << ',' << number(sc.tolerance) << ','
             << to_string(sc.verdict) << ',' << number(sc.floor) << ','
             << number(sd.dev_from_median) << ',' << sc.grid_points << ',' << sc.uncovered

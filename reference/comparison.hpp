@@ -130,9 +130,6 @@ FamilySeries family_series(const std::string& signal,
 // Numbers are shortest round-trip decimal; undefined values are empty.
 void write_summary_csv(std::ostream& out, const std::vector<CaseComparison>& cases);
 
-// A CSV field: as is, or quoted (RFC 4180) when it holds ',', '"' or a newline.
-std::string csv_field(const std::string& s);
-
 // Human-readable table: per case, one line per signal with ours' max
 // deviation from each SIM ('*' marks a SIM outside the family), W, T, the
 // nearest agreeing SIM and the verdict; then the verdict counts.

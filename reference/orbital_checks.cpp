@@ -14,6 +14,7 @@
 #include "core/scenario/orbital_definition.hpp"
 #include "core/scenario/orbital_flight.hpp"
 #include "core/scenario/run.hpp"
+#include "io/csv.hpp"
 #include "reference/two_body.hpp"
 
 namespace sixdof::reference {
@@ -723,15 +724,6 @@ void print_independent_checks(std::ostream& out, const std::vector<CaseChecks>& 
   out << "\n";
 }
 
-namespace {
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char ch : s) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
-  return q + "\"";
-}
-}  // namespace
-
 void write_independent_checks_csv(std::ostream& out, const std::vector<CaseChecks>& cases) {
   out << "case,check,quantity,value,tolerance,unit,verdict,tolerance_source,note\n";
   char num[64];
@@ -740,12 +732,12 @@ void write_independent_checks_csv(std::ostream& out, const std::vector<CaseCheck
     return std::string(num);
   };
   for (const CaseChecks& c : cases) {
-    if (!c.error.empty()) out << c.case_id << ",error," << csv_field(c.error) << ",,,,error,,\n";
+    if (!c.error.empty()) out << c.case_id << ",error," << io::csv_field(c.error) << ",,,,error,,\n";
     for (const IndependentCheck& k : c.checks)
-      out << c.case_id << "," << csv_field(k.name) << "," << csv_field(k.quantity) << "," << number(k.value) << ","
+      out << c.case_id << "," << io::csv_field(k.name) << "," << io::csv_field(k.quantity) << "," << number(k.value) << ","
           << number(k.tolerance) << "," << k.unit << "," << (k.passed() ? "pass" : "fail") << ","
-          << csv_field(k.tolerance_source) << "," << csv_field(k.note) << "\n";
-    for (const std::string& e : c.unchecked_effects) out << c.case_id << ",not checked," << csv_field(e) << ",,,,,,\n";
+          << io::csv_field(k.tolerance_source) << "," << io::csv_field(k.note) << "\n";
+    for (const std::string& e : c.unchecked_effects) out << c.case_id << ",not checked," << io::csv_field(e) << ",,,,,,\n";
   }
 }
 

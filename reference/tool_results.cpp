@@ -9,6 +9,7 @@
 
 #include "core/recording/orbital_signals.hpp"
 #include "core/recording/signals.hpp"
+#include "io/csv.hpp"
 #include "reference/comparison.hpp"
 
 namespace sixdof::reference {
@@ -310,9 +311,9 @@ void write_results_columns_csv(std::ostream& out, const std::vector<ToolResults>
   out << "case,file,column,signal,from_unit,to_unit,reason\n";
   for (const ToolResults& r : files)
     for (const ColumnUse& u : r.columns)
-      out << csv_field(r.case_id) << ',' << csv_field(r.file.string()) << ',' << csv_field(u.column) << ','
-          << csv_field(u.signal) << ',' << csv_field(u.from_unit) << ',' << csv_field(u.to_unit) << ','
-          << csv_field(u.reason) << '\n';
+      out << io::csv_field(r.case_id) << ',' << io::csv_field(r.file.string()) << ',' << io::csv_field(u.column) << ','
+          << io::csv_field(u.signal) << ',' << io::csv_field(u.from_unit) << ',' << io::csv_field(u.to_unit) << ','
+          << io::csv_field(u.reason) << '\n';
 }
 
 }  // namespace sixdof::reference

@@ -15,6 +15,7 @@
 #include <stdexcept>
 
 #include "core/scenario/run.hpp"
+#include "io/csv.hpp"
 #include "reference/comparison.hpp"
 #include "sweeps/variant_options.hpp"
 #include "sweeps/variant_spec.hpp"
@@ -648,38 +649,6 @@ CaseExplanation explain_case(const Scenario& scenario, const std::vector<std::pa
   return out;
 }
 
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
-
-std::vector<std::string> split_csv_record(const std::string& line) {
-  std::vector<std::string> out(1);
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        out.back() += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        out.back() += c;
-      }
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      out.emplace_back();
-    } else if (c != '\r') {
-      out.back() += c;
-    }
-  }
-  return out;
-}
-
 std::vector<ExplanationRow> read_explain_csv(const std::filesystem::path& file) {
   std::ifstream in(file);
   if (!in) throw std::invalid_argument(file.string() + ": cannot open explanation table");
@@ -692,7 +661,7 @@ std::vector<ExplanationRow> read_explain_csv(const std::filesystem::path& file) 
   std::vector<ExplanationRow> rows;
   for (std::size_t n = 2; std::getline(in, line); ++n) {
     if (line.empty() || line == "\r") continue;
-    const std::vector<std::string> f = split_csv_record(line);
+    const std::vector<std::string> f = io::split_csv_record(line);
     if (f.size() != 6)
       throw std::invalid_argument(file.string() + ":" + std::to_string(n) + ": " + std::to_string(f.size()) +
                                   " fields, expected 6 (" + kExplainCsvHeader + ")");
@@ -704,10 +673,7 @@ std::vector<ExplanationRow> read_explain_csv(const std::filesystem::path& file) 
 namespace {
 
 std::string number(double v) {
-  if (!std::isfinite(v)) return "";
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
+  return std::isfinite(v) ? io::shortest_number(v) : std::string();
 }
 
 }  // namespace
@@ -716,7 +682,7 @@ void write_explain_csv(std::ostream& out, const std::vector<CaseExplanation>& ca
   out << kExplainCsvHeader << '\n';
   auto row = [&](const std::string& c, const std::string& sim, const std::string& signal, const std::string& words,
                  double fraction, double residual) {
-    out << csv_field(c) << ',' << csv_field(sim) << ',' << csv_field(signal) << ',' << csv_field(words) << ','
+    out << io::csv_field(c) << ',' << io::csv_field(sim) << ',' << io::csv_field(signal) << ',' << io::csv_field(words) << ','
         << number(std::isfinite(fraction) ? std::max(0.0, fraction) : fraction) << ',' << number(residual) << '\n';
   };
   for (const CaseExplanation& c : cases) {

@@ -145,9 +145,4 @@ inline constexpr const char* kExplainCsvHeader = "case,sim,signal,explanation,fr
 // does not have six fields.
 std::vector<ExplanationRow> read_explain_csv(const std::filesystem::path& file);
 
-// RFC 4180 for the tables sixdof writes and reads back: a field quoted when
-// it holds a comma, quote or newline; one record (a line) split into fields.
-std::string csv_field(const std::string& s);
-std::vector<std::string> split_csv_record(const std::string& line);
-
 }  // namespace sixdof::sweeps

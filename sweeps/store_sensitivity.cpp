@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "io/csv.hpp"
 #include "outputs/nesc_csv_writer.hpp"
 #include "reference/comparison.hpp"
 #include "sweeps/explain.hpp"
@@ -114,18 +115,18 @@ void write_sensitivity_csv(const fs::path& file, const StoreSensitivity& s) {
     for (std::size_t i = 0; i < s.parameters.size(); ++i) {
       const SensitivityResult& res = r.result;
       const InputSensitivity& in = res.inputs[i];
-      o << csv_field(r.case_id) << ',' << csv_field(r.grid) << ',' << r.signal << ',' << r.unit << ',' << n(r.time_s)
+      o << io::csv_field(r.case_id) << ',' << io::csv_field(r.grid) << ',' << r.signal << ',' << r.unit << ',' << n(r.time_s)
         << ',' << res.samples << ',' << n(res.mean_y) << ',' << n(res.var_y) << ',';
       if (r.apportioned())
         o << n(res.r2.estimate) << ',' << n(res.r2.low) << ',' << n(res.r2.high) << ','
-          << (res.linear() ? "src" : "first_order") << ',' << csv_field(s.parameters[i]) << ','
+          << (res.linear() ? "src" : "first_order") << ',' << io::csv_field(s.parameters[i]) << ','
           << n(in.first_order.estimate) << ',' << n(in.first_order.low) << ',' << n(in.first_order.high) << ','
           << n(in.src.estimate) << ',' << n(in.src.low) << ',' << n(in.src.high) << '\n';
       else
-        o << ",,,none," << csv_field(s.parameters[i]) << ",,,,,,\n";
+        o << ",,,none," << io::csv_field(s.parameters[i]) << ",,,,,,\n";
     }
   const std::string text = o.str();
-  detail::write_file_atomically(file, text.data(), text.size(), "sensitivity");
+  io::write_file_atomically(file, text.data(), text.size(), "sensitivity");
 }
 
 Share squared_src(const InputSensitivity& in) {

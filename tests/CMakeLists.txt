@@ -3,7 +3,7 @@ find_package(GTest REQUIRED)
 file(GLOB SIXDOF_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
 list(FILTER SIXDOF_TEST_SOURCES EXCLUDE REGEX "/tests/fuzz/")  # libFuzzer targets: tests/fuzz/CMakeLists.txt
 add_executable(sixdof_tests ${SIXDOF_TEST_SOURCES})
-target_link_libraries(sixdof_tests PRIVATE sixdof_core sixdof_reference sixdof_outputs sixdof_report sixdof_store_sensitivity sixdof_batch sixdof_sweeps GTest::gtest GTest::gtest_main)
+target_link_libraries(sixdof_tests PRIVATE sixdof_io sixdof_core sixdof_reference sixdof_outputs sixdof_report sixdof_store_sensitivity sixdof_batch sixdof_sweeps GTest::gtest GTest::gtest_main)
 target_compile_definitions(sixdof_tests PRIVATE
   SIXDOF_TEST_DATA_DIR="${SIXDOF_DEFAULT_DATA_DIR}"
   SIXDOF_TEST_CASES_DIR="${SIXDOF_CASES_DIR}"

@@ -297,7 +297,7 @@ TEST(Hdf5Store, DevFullReportsNoSpace) {
       sixdof::detail::time_history_h5_image(tiny_history(), {{"case_id", "atmos-01"}}, "/dev/full");
   ASSERT_GT(image.size(), 0u);
   try {
-    sixdof::detail::write_all_to_fd(fd, image.data(), image.size(), "write_time_history_h5", "'/dev/full'");
+    sixdof::io::write_all_to_fd(fd, image.data(), image.size(), "write_time_history_h5", "'/dev/full'");
     ::close(fd);
     FAIL() << "expected OutputError";
   } catch (const OutputError& e) {

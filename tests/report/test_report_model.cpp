@@ -11,6 +11,7 @@
 #include <set>
 
 #include "../support/shell.hpp"
+#include "io/csv.hpp"
 #include "outputs/html_report.hpp"
 #include "outputs/report_model.hpp"
 #include "outputs/signal_labels.hpp"
@@ -157,7 +158,7 @@ TEST(ReportModel, ExplainTableRoundTripsAndRejectsOtherFiles) {
   const fs::path dir = fresh_temp_dir("explain_rt");
   {
     std::ofstream o(dir / "e.csv");
-    o << sweeps::kExplainCsvHeader << "\n" << "atmos-09,01,all," << sweeps::csv_field("a, \"b\"") << ",0.5,\n";
+    o << sweeps::kExplainCsvHeader << "\n" << "atmos-09,01,all," << io::csv_field("a, \"b\"") << ",0.5,\n";
   }
   const auto rows = sweeps::read_explain_csv(dir / "e.csv");
   ASSERT_EQ(rows.size(), 1u);

@@ -16,6 +16,7 @@ find_package(TBB REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C HL)  # HL: dimension scales in the batch store
 find_package(CLI11 REQUIRED)
 find_package(pugixml REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)  # JSON output: ic --format json, bench --json
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 pkg_check_modules(ERFA REQUIRED IMPORTED_TARGET erfa)

@@ -16,6 +16,8 @@
 
 #include <fstream>
 
+#include <nlohmann/json.hpp>
+
 #include "batch/batch_runner.hpp"
 #include "batch/case_runner.hpp"
 #include "batch/lane_packs.hpp"
@@ -33,7 +35,7 @@ namespace {
 struct Measurement {
   std::string workload;
   double steps_per_s = 0.0;    // integration steps per second (all threads together)
-  double threads = 1;
+  int threads = 1;
   double wall_s = 0.0;
   std::string note;
   double derivatives_per_s = 0.0;  // derivative evaluations per second (RK4: 4 per step, recording excluded)
@@ -321,13 +323,12 @@ int cmd_bench_store(const CommonOptions& opt, bool json) {
   char host[256] = {};
   gethostname(host, sizeof host - 1);
   if (json) {
-    std::cout << "{\"host\": \"" << host << "\", \"threads\": " << threads << ", \"store\": [";
-    for (std::size_t i = 0; i < ms.size(); ++i)
-      std::cout << (i ? ", " : "") << "{\"samples\": " << ms[i].samples << ", \"lanes_alone_s\": " << ms[i].lanes_alone_s
-                << ", \"variants_s\": " << ms[i].variants_s << ", \"summaries_s\": " << ms[i].summaries_s
-                << ", \"assembly_s\": " << ms[i].assembly_s << ", \"end_to_end_s\": " << ms[i].end_to_end_s
-                << ", \"peak_mb\": " << ms[i].peak_mb << ", \"store_mb\": " << ms[i].store_mb << "}";
-    std::cout << "]}\n";
+    nlohmann::ordered_json store = nlohmann::ordered_json::array();
+    for (const StoreMeasurement& m : ms)
+      store.push_back({{"samples", m.samples}, {"lanes_alone_s", m.lanes_alone_s}, {"variants_s", m.variants_s},
+                       {"summaries_s", m.summaries_s}, {"assembly_s", m.assembly_s}, {"end_to_end_s", m.end_to_end_s},
+                       {"peak_mb", m.peak_mb}, {"store_mb", m.store_mb}});
+    std::cout << nlohmann::ordered_json{{"host", std::string(host)}, {"threads", threads}, {"store", store}}.dump() << "\n";
     return 0;
   }
   std::cout << "host " << host << ", " << threads << " threads: case 9 Monte-Carlo (sweeps/examples/atmos-09-mc.toml)\n"
@@ -358,14 +359,16 @@ int cmd_bench(const CommonOptions& opt, bool json, bool with_mc10k) {
   char host[256] = {};
   gethostname(host, sizeof host - 1);
   if (json) {
-    std::cout << "{\"host\": \"" << host << "\", \"cores\": " << cores << ", \"lane_isa\": \""
-              << lanes::lane_isa_name(lanes::best_lane_isa()) << "\", \"workloads\": [";
-    for (std::size_t i = 0; i < ms.size(); ++i)
-      std::cout << (i ? ", " : "") << "{\"name\": \"" << ms[i].workload << "\", \"steps_per_s\": " << ms[i].steps_per_s
-                << ", \"derivatives_per_s\": " << ms[i].derivatives_per_s
-                << ", \"threads\": " << ms[i].threads << ", \"wall_s\": " << ms[i].wall_s << ", \"note\": \""
-                << ms[i].note << "\"}";
-    std::cout << "]}\n";
+    nlohmann::ordered_json workloads = nlohmann::ordered_json::array();
+    for (const Measurement& m : ms)
+      workloads.push_back({{"name", m.workload}, {"steps_per_s", m.steps_per_s},
+                           {"derivatives_per_s", m.derivatives_per_s}, {"threads", m.threads}, {"wall_s", m.wall_s},
+                           {"note", m.note}});
+    std::cout << nlohmann::ordered_json{{"host", std::string(host)}, {"cores", cores},
+                                        {"lane_isa", std::string(lanes::lane_isa_name(lanes::best_lane_isa()))},
+                                        {"workloads", workloads}}
+                     .dump()
+              << "\n";
     return 0;
   }
   std::cout << "host " << host << ", " << cores << " hardware threads, lane kernels "

@@ -9,7 +9,7 @@ add_library(sixdof_outputs STATIC
 )
 target_include_directories(sixdof_outputs PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_features(sixdof_outputs PUBLIC cxx_std_20)
-target_link_libraries(sixdof_outputs PUBLIC sixdof_core sixdof_io)
+target_link_libraries(sixdof_outputs PUBLIC sixdof_core sixdof_io PRIVATE nlohmann_json::nlohmann_json)
 
 # HDF5 is a private dependency: nothing HDF5 appears in the public headers.
 if(TARGET HDF5::HDF5)

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "core/math/units.hpp"
 #include "io/csv.hpp"
 #include "outputs/nesc_csv_writer.hpp"
@@ -182,17 +184,14 @@ std::string toml_string(const std::string& s) {
   return o + "\"";
 }
 
-std::string json_string(const std::string& s) { return toml_string(s); }  // same escaping for these ASCII texts
-
-std::string value_text(const Item& i, bool json) {
-  if (i.values.empty()) return json ? json_string(i.text) : toml_string(i.text);
-  auto num = [&](double v) { return json && !std::isfinite(v) ? std::string("null") : number(v); };
-  if (i.scalar) return num(i.values[0]);
+std::string value_text(const Item& i) {
+  if (i.values.empty()) return toml_string(i.text);
+  if (i.scalar) return number(i.values[0]);
   const std::size_t cols = i.values.size() / static_cast<std::size_t>(i.rows);
   std::string o = i.rows > 1 ? "[" : "";
   for (int row = 0; row < i.rows; ++row) {
     o += row ? ", [" : "[";
-    for (std::size_t c = 0; c < cols; ++c) o += (c ? ", " : "") + num(i.values[static_cast<std::size_t>(row) * cols + c]);
+    for (std::size_t c = 0; c < cols; ++c) o += (c ? ", " : "") + number(i.values[static_cast<std::size_t>(row) * cols + c]);
     o += "]";
   }
   return i.rows > 1 ? o + "]" : o;
@@ -217,7 +216,7 @@ std::string as_toml(const InitialStateReport& r) {
       table = i.table;
       o << "\n[" << table << "]\n";
     }
-    std::string line = i.key + " = " + value_text(i, false);
+    std::string line = i.key + " = " + value_text(i);
     std::string comment = i.s119;
     if (!i.note.empty()) comment += (comment.empty() ? "" : "; ") + i.note;
     if (!comment.empty()) line += (line.size() < 60 ? std::string(60 - line.size(), ' ') : " ") + "# " + comment;
@@ -226,25 +225,36 @@ std::string as_toml(const InitialStateReport& r) {
   return o.str();
 }
 
+// Through nlohmann::ordered_json: the keys keep the order of the tables, and
+// its doubles read back to the same value (non-finite ones become null).
 std::string as_json(const InitialStateReport& r) {
-  std::ostringstream o;
-  o << "{\n  \"case\": " << json_string(r.case_id) << ",\n  \"flight\": " << json_string(r.flight);
-  std::string table;
-  std::string names;
+  nlohmann::ordered_json doc;
+  doc["case"] = r.case_id;
+  doc["flight"] = r.flight;
+  nlohmann::ordered_json names = nlohmann::ordered_json::object();
   for (const Item& i : items_of(r)) {
-    if (i.table != table) {
-      o << (table.empty() ? "" : "\n  }") << ",\n  " << json_string(i.table) << ": {\n";
-      table = i.table;
+    nlohmann::ordered_json& value = doc[i.table][i.key];
+    if (i.values.empty()) {
+      value = i.text;
+    } else if (i.scalar) {
+      value = i.values[0];
     } else {
-      o << ",\n";
+      const std::size_t cols = i.values.size() / static_cast<std::size_t>(i.rows);
+      auto row = [&](int k) {
+        const auto from = i.values.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(k) * cols);
+        return nlohmann::ordered_json(std::vector<double>(from, from + static_cast<std::ptrdiff_t>(cols)));
+      };
+      if (i.rows == 1) {
+        value = row(0);
+      } else {
+        value = nlohmann::ordered_json::array();
+        for (int k = 0; k < i.rows; ++k) value.push_back(row(k));
+      }
     }
-    o << "    " << json_string(i.key) << ": " << value_text(i, true);
-    if (!i.s119.empty())
-      names += std::string(names.empty() ? "" : ",\n") + "    " + json_string(i.table + "." + i.key) + ": " +
-               json_string(i.s119);
+    if (!i.s119.empty()) names[i.table + "." + i.key] = i.s119;
   }
-  o << "\n  },\n  \"s119_names\": {\n" << names << "\n  }\n}\n";
-  return o.str();
+  doc["s119_names"] = std::move(names);
+  return doc.dump(2) + "\n";
 }
 
 std::string as_table(const InitialStateReport& r) {
@@ -256,7 +266,7 @@ std::string as_table(const InitialStateReport& r) {
       table = i.table;
       o << "\n" << table << "\n";
     }
-    std::string v = value_text(i, false);
+    std::string v = value_text(i);
     std::string line = "  " + i.key + std::string(i.key.size() < 28 ? 28 - i.key.size() : 1, ' ') + v;
     if (!i.s119.empty() || !i.note.empty())
       line += (line.size() < 100 ? std::string(100 - line.size(), ' ') : "  ") + i.s119 +

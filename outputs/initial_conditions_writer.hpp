@@ -2,8 +2,8 @@
 // as text: a TOML file another tool or sixdof itself can read back
 // (`sixdof run CASE --ic FILE`), JSON, or an aligned table for people.
 //
-// Every number is written in the shortest form that reads back to the same
-// double (std::to_chars), so the [initial_state] table is exact. Keys carry
+// Every number reads back to the same double (TOML and table: std::to_chars'
+// shortest form; JSON: nlohmann-json's), so the [initial_state] table is exact. Keys carry
 // their frame and unit; the S-119 (ANSI/AIAA S-119-2011) variable name is
 // given where one exists (a comment in TOML, a field in JSON, a column in
 // the table).

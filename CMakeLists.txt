@@ -17,6 +17,8 @@ find_package(HDF5 REQUIRED COMPONENTS C HL)  # HL: dimension scales in the batch
 find_package(CLI11 REQUIRED)
 find_package(pugixml REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)  # JSON output: ic --format json, bench --json
+# Random123 (header-only): the Philox generator of the Monte-Carlo samples (sweeps/philox.hpp).
+find_path(RANDOM123_INCLUDE_DIR Random123/philox.h REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 pkg_check_modules(ERFA REQUIRED IMPORTED_TARGET erfa)

@@ -8,6 +8,7 @@ pkgs+=(chromium)     # headless browser for the HTML report tests (tests/report;
 pkgs+=(libopenmpi-dev openmpi-bin)  # optional for the build; batches under mpirun and their tests
 pkgs+=(python3-h5py python3-numpy)  # tests/batch/store_layout_h5py.py reads the store as analysts do
 pkgs+=(nlohmann-json3-dev)  # JSON output of `ic --format json` and `bench --json`
+pkgs+=(librandom123-dev)   # Philox4x32-10 counter-based generator (sweeps/philox.hpp)
 pkgs+=(clang libclang-rt-14-dev)  # scripts/sanitize.sh and scripts/fuzz.sh: ASan + UBSan builds, libFuzzer
 missing=()
 for p in "${pkgs[@]}"; do

@@ -1,5 +1,5 @@
 add_library(sixdof_sweeps STATIC variant_options.cpp variant_spec.cpp explain.cpp sensitivity.cpp)
-target_include_directories(sixdof_sweeps PUBLIC ${CMAKE_SOURCE_DIR})
+target_include_directories(sixdof_sweeps PUBLIC ${CMAKE_SOURCE_DIR} ${RANDOM123_INCLUDE_DIR})
 target_link_libraries(sixdof_sweeps PUBLIC sixdof_core sixdof_io sixdof_reference TBB::tbb PRIVATE PkgConfig::TOMLPP)
 
 # Reading a finished store for the sensitivity table: needs the batch store,

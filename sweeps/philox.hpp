@@ -8,23 +8,22 @@
 #include <cmath>
 #include <cstdint>
 
+#include <Random123/philox.h>
+
 namespace sixdof::sweeps {
 
 using PhiloxCounter = std::array<std::uint32_t, 4>;
 using PhiloxKey = std::array<std::uint32_t, 2>;
 
+// Random123's reference Philox4x32 with 10 rounds (Debian librandom123-dev),
+// behind our std::array types: bit-identical to the SC'11 known answers
+// (tests/batch/test_batch.cpp) and so to every Monte-Carlo sample drawn before.
 inline PhiloxCounter philox4x32_10(PhiloxCounter c, PhiloxKey k) {
-  constexpr std::uint32_t kM0 = 0xD2511F53u, kM1 = 0xCD9E8D57u;  // multipliers
-  constexpr std::uint32_t kW0 = 0x9E3779B9u, kW1 = 0xBB67AE85u;  // Weyl key increments
-  for (int round = 0; round < 10; ++round) {
-    const std::uint64_t p0 = static_cast<std::uint64_t>(kM0) * c[0];
-    const std::uint64_t p1 = static_cast<std::uint64_t>(kM1) * c[2];
-    c = {static_cast<std::uint32_t>(p1 >> 32) ^ c[1] ^ k[0], static_cast<std::uint32_t>(p1),
-         static_cast<std::uint32_t>(p0 >> 32) ^ c[3] ^ k[1], static_cast<std::uint32_t>(p0)};
-    k[0] += kW0;
-    k[1] += kW1;
-  }
-  return c;
+  using Philox = r123::Philox4x32_R<10>;
+  const Philox::ctr_type counter = {{c[0], c[1], c[2], c[3]}};
+  const Philox::key_type key = {{k[0], k[1]}};
+  const Philox::ctr_type out = Philox()(counter, key);
+  return {out[0], out[1], out[2], out[3]};
 }
 
 // Two independent uniform doubles in (0, 1) (53 random bits each, never 0 or 1)

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 #include "../support/shell.hpp"
@@ -198,7 +199,11 @@ TEST(MpiBatch, CasesSharedAcrossRanksWriteTheSingleProcessOutputs) {
   ASSERT_EQ(one.exit_code, 0) << one.output;
   const Outcome two = shell(mpirun(2) + args + (d / "two").string());
   ASSERT_EQ(two.exit_code, 0) << two.output;
-  EXPECT_EQ(two.output, one.output);  // the comparison table, printed once
+  // The comparison table, printed once; the wall time differs from run to run.
+  auto without_wall_time = [](const std::string& s) {
+    return std::regex_replace(s, std::regex("[0-9.]+ s wall"), "T s wall");
+  };
+  EXPECT_EQ(without_wall_time(two.output), without_wall_time(one.output));
   for (const char* f : {"summary.csv", "atmos-01.csv", "atmos-02.csv", "atmos-09.csv", "atmos-10.csv"}) {
     ASSERT_TRUE(fs::exists(d / "two" / f)) << f;
     EXPECT_EQ(slurp(d / "two" / f), slurp(d / "one" / f)) << f;

@@ -394,6 +394,7 @@ void write_layout(const Api& api, hid_t fid, const View& v, bool complete) {
   write_string_attribute(api, fid, "git_revision", v.header.git_revision);
   write_string_attribute(api, fid, "spec_name", v.header.spec_name);
   write_string_attribute(api, fid, "spec_toml", v.header.spec_toml);
+  if (!v.header.kind.empty()) write_string_attribute(api, fid, "kind", v.header.kind);
   write_number_attribute(api, fid, "master_seed", H5T_NATIVE_UINT64, v.header.master_seed);
   write_number_attribute(api, fid, "store_id", H5T_NATIVE_UINT64, v.store_id);
   write_number_attribute(api, fid, "complete", H5T_NATIVE_UINT8, static_cast<std::uint8_t>(complete));
@@ -485,6 +486,7 @@ View read_view(const Api& api, hid_t fid) {
   v.header.git_revision = read_string_attribute(api, fid, "git_revision");
   v.header.spec_name = read_string_attribute(api, fid, "spec_name");
   v.header.spec_toml = read_string_attribute(api, fid, "spec_toml");
+  if (H5Aexists(fid, "kind") > 0) v.header.kind = read_string_attribute(api, fid, "kind");
   v.header.master_seed = read_number_attribute<std::uint64_t>(api, fid, "master_seed", H5T_NATIVE_UINT64);
   v.store_id = read_number_attribute<std::uint64_t>(api, fid, "store_id", H5T_NATIVE_UINT64);
   v.complete = read_number_attribute<std::uint8_t>(api, fid, "complete", H5T_NATIVE_UINT8) == 1;

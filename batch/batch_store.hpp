@@ -1,7 +1,9 @@
 // One HDF5 file per batch (docs/batch.md, "The store"):
 //   /                         attributes: format, sixdof_version, git_revision,
 //                             spec_name, spec_toml, master_seed (uint64),
-//                             complete (0 or 1), store_id (uint64)
+//                             complete (0 or 1), store_id (uint64); kind
+//                             ("check": the cases of one sixdof check, one
+//                             variant each; absent for sweeps and MC)
 //   /results/variants/        one entry per variant: case, integrator, step_s,
 //                             atmosphere, gravity_direction, constants,
 //                             recording_lag_frames, sample, row, status (enum
@@ -72,6 +74,7 @@ struct StoreHeader {
   std::string sixdof_version, git_revision, spec_name, spec_toml;
   std::uint64_t master_seed = 0;
   std::vector<std::string> dispersion_parameters;
+  std::string kind;  // "check" (case_runs_store.hpp); empty for sweeps and MC, and not written
 };
 
 // The rows of one case that are compressed and stored together.

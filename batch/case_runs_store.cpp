@@ -20,6 +20,7 @@ void write_case_runs_store(const std::filesystem::path& file, const std::vector<
   header.sixdof_version = sixdof_version;
   header.git_revision = git_revision;
   header.spec_name = "check";
+  header.kind = "check";  // what the report tells a check's cases from a sweep by
   header.spec_toml = description;
   std::vector<VariantRow> rows;
   std::vector<CaseLayout> layouts;

@@ -245,7 +245,7 @@ int main(int argc, char** argv) {
   ReportCommandOptions report_opt;
   auto* report = app.add_subcommand("report", "self-contained HTML report (OUT/index.html) of check outputs, batch stores, explain tables\n"
                                               "  example: sixdof report out/ mc.h5 explain/ -o report/");
-  report->add_option("inputs", report_opt.inputs, "check -o directories, batch stores (.h5), explain directories or CSVs")->required();
+  report->add_option("inputs", report_opt.inputs, "check or run -o directories, batch stores (.h5), explain directories or CSVs, checks.csv")->required();
   report->add_option("-o,--out", report_opt.out_dir, "output directory")->required();
   report->add_option("--signals", report_opt.signals, "signals to plot (default: docs/report.md)")->delimiter(',');
   report->add_option("--resamples", report_opt.resamples, "bootstrap resamples for the sensitivity bars")->capture_default_str();

@@ -95,6 +95,30 @@ std::vector<double> differences(const std::vector<double>& a, const std::vector<
 
 // ---- case runs ------------------------------------------------------------
 
+// The independent checks of one case (its rows of checks.csv): the table,
+// then the effects no check covers and any check that could not run, a line each.
+void add_check_blocks(Section& sec, const std::vector<IndependentCheckRow>& rows) {
+  Table t;
+  t.caption = "Independent checks (checks.csv, docs/comparison.md \u00a710): pass when value <= tolerance";
+  t.header = {"check", "quantity", "value", "tolerance", "unit", "verdict", "tolerance from"};
+  std::vector<std::string> unchecked, errors;
+  for (const IndependentCheckRow& k : rows) {
+    if (k.check == "not checked") {
+      unchecked.push_back(k.quantity);
+    } else if (k.check == "error") {
+      errors.push_back(k.quantity);
+    } else {
+      t.rows.push_back({k.check + (k.note.empty() ? std::string() : " (" + k.note + ")"), k.quantity,
+                        format_number(k.value, 4), format_number(k.tolerance, 4), k.unit, k.verdict,
+                        k.tolerance_source});
+      t.row_class.push_back(k.verdict == "pass" ? "" : "outside");
+    }
+  }
+  if (!t.rows.empty()) sec.blocks.push_back(std::move(t));
+  for (const std::string& e : errors) sec.blocks.push_back(Paragraph{"Checks incomplete: " + e + "."});
+  if (!unchecked.empty()) sec.blocks.push_back(Paragraph{"Not checked: " + join(unchecked, "; ") + ".", true});
+}
+
 struct CaseResult {
   Section section;
   OverviewRow overview;
@@ -104,6 +128,9 @@ CaseResult case_section(const CaseRun& in, const reference::Catalog& catalog, co
                         const ReportInputs& inputs) {
   Section sec;
   sec.id = in.case_id;
+  std::vector<IndependentCheckRow> checks;
+  for (const IndependentCheckRow& k : inputs.checks)
+    if (k.case_id == in.case_id) checks.push_back(k);
   const Scenario* scenario = nullptr;
   try {
     scenario = &catalog.find(in.case_id);
@@ -118,9 +145,13 @@ CaseResult case_section(const CaseRun& in, const reference::Catalog& catalog, co
   const reference::CaseComparison cmp = reference::compare_case(in.case_id, in.ours, sims);
   {
     std::ostringstream p;
-    p << in.file.filename().string() << ": " << in.ours.rows() << " records, run settings "
-      << attribute(in.attributes, "run_settings") << ", status " << attribute(in.attributes, "status") << ". ";
-    if (!cmp.has_reference) {
+    p << in.file.filename().string() << (in.variant ? " variant " + std::to_string(*in.variant) : std::string())
+      << ": " << in.ours.rows() << " records, run settings " << attribute(in.attributes, "run_settings")
+      << ", status " << attribute(in.attributes, "status") << ". ";
+    if (!cmp.has_reference && !checks.empty()) {
+      p << "No NESC time histories for this case: its verdicts are the independent checks (checks.csv, "
+           "docs/comparison.md \u00a710), in the table below.";
+    } else if (!cmp.has_reference) {
       p << "No NESC reference data for this case: sixdof's trajectory only.";
     } else {
       p << "Against the SIMs " << join(cmp.sim_ids, ", ") << ": " << cmp.count(Verdict::Inside)
@@ -130,6 +161,7 @@ CaseResult case_section(const CaseRun& in, const reference::Catalog& catalog, co
     }
     sec.blocks.push_back(Paragraph{p.str()});
   }
+  if (!checks.empty()) add_check_blocks(sec, checks);  // the verdicts first, as the family table's place is
   std::vector<Paragraph> unresolved;
   for (const std::string& s : plotted_signals(in.ours.names, opt.signals, inputs.explanations, in.case_id)) {
     const auto oc = static_cast<std::size_t>(in.ours.find(s));
@@ -207,15 +239,19 @@ CaseResult case_section(const CaseRun& in, const reference::Catalog& catalog, co
     }
     sec.blocks.push_back(std::move(t));
   }
-  Table ex = explanation_table(inputs.explanations, in.case_id);
-  if (!ex.rows.empty())
-    sec.blocks.push_back(std::move(ex));
-  else
-    sec.blocks.push_back(Paragraph{inputs.have_explanations ? "The explanation table has no row for this case."
-                                                            : "No explanation table given (sixdof explain CASE -o DIR, "
-                                                              "then pass DIR to sixdof report).",
-                                   true});
-  return {std::move(sec), overview_row(cmp, title, inputs.explanations)};
+  if (checks.empty()) {  // explain compares with SIMs: nothing to explain for a case checked without them
+    Table ex = explanation_table(inputs.explanations, in.case_id);
+    if (!ex.rows.empty())
+      sec.blocks.push_back(std::move(ex));
+    else
+      sec.blocks.push_back(Paragraph{inputs.have_explanations ? "The explanation table has no row for this case."
+                                                              : "No explanation table given (sixdof explain CASE -o DIR, "
+                                                                "then pass DIR to sixdof report).",
+                                     true});
+  }
+  OverviewRow row = overview_row(cmp, title, inputs.explanations);
+  add_checks(row, checks);
+  return {std::move(sec), std::move(row)};
 }
 
 // ---- Monte-Carlo stores ---------------------------------------------------
@@ -388,17 +424,59 @@ std::string setting_text(const std::vector<std::string>& names, const std::vecto
 
 // ---- inputs ---------------------------------------------------------------
 
+std::vector<IndependentCheckRow> read_checks_csv(const fs::path& csv) {
+  std::ifstream in(csv);
+  if (!in) throw std::invalid_argument(csv.string() + ": cannot open the independent checks");
+  std::string line;
+  std::getline(in, line);
+  if (line != "case,check,quantity,value,tolerance,unit,verdict,tolerance_source,note")
+    throw std::invalid_argument(csv.string() + ":1: not a sixdof checks file (header '" + line + "')");
+  std::vector<IndependentCheckRow> out;
+  for (std::size_t n = 2; std::getline(in, line); ++n) {
+    if (line.empty()) continue;
+    const std::vector<std::string> f = sweeps::split_csv_record(line);
+    const std::string where = csv.string() + ":" + std::to_string(n);
+    if (f.size() != 9) throw std::invalid_argument(where + ": expected 9 fields, found " + std::to_string(f.size()));
+    auto number = [&](const std::string& cell) {
+      if (cell.empty()) return std::nan("");
+      char* end = nullptr;
+      const double v = std::strtod(cell.c_str(), &end);
+      if (*end != '\0') throw std::invalid_argument(where + ": '" + cell + "' is not a number");
+      return v;
+    };
+    out.push_back({f[0], f[1], f[2], number(f[3]), number(f[4]), f[5], f[6], f[7], f[8]});
+  }
+  return out;
+}
+
 ReportInputs gather_report_inputs(const std::vector<std::string>& paths, const reference::Catalog& catalog) {
   ReportInputs in;
   auto add_h5 = [&](const fs::path& f) {
     const RootAttributes a = read_root_attributes_h5(f);
-    if (!attribute(a, "format").empty()) {
+    if (attribute(a, "kind") == "check") {
+      // sixdof check's cases, one variant each (batch/case_runs_store.hpp).
+      const batch::StoreReader store(f);
+      const std::vector<batch::StoredVariant> variants = store.variants();
+      for (std::size_t v = 0; v < variants.size(); ++v) {
+        const batch::StoredVariant& sv = variants[v];
+        const std::string status = sv.message.empty() ? batch::to_string(sv.status) : sv.message;
+        in.cases.push_back({sv.row.case_id, f,
+                            {{"case_id", sv.row.case_id},
+                             {"run_settings", setting_text(kGridSettings, grid_values(sv.row))},
+                             {"status", status}},
+                            store.history(v), v});
+      }
+    } else if (!attribute(a, "format").empty()) {
       in.stores.push_back(f);
     } else if (const std::string id = attribute(a, "case_id"); !id.empty()) {
-      in.cases.push_back({id, f, a, read_time_history_h5(f)});
+      in.cases.push_back({id, f, a, read_time_history_h5(f), std::nullopt});
     } else {
       throw std::invalid_argument(f.string() + ": neither a sixdof case file (case_id attribute) nor a batch store");
     }
+  };
+  auto add_checks_csv = [&](const fs::path& f) {
+    const std::vector<IndependentCheckRow> rows = read_checks_csv(f);
+    in.checks.insert(in.checks.end(), rows.begin(), rows.end());
   };
   auto add_explain = [&](const fs::path& f) {
     const std::vector<sweeps::ExplanationRow> rows = sweeps::read_explain_csv(f);
@@ -420,6 +498,8 @@ ReportInputs gather_report_inputs(const std::vector<std::string>& paths, const r
         } else if (f.filename() == "explain.csv") {
           add_explain(f);
           ++used;
+        } else if (f.filename() == "checks.csv") {
+          add_checks_csv(f);
         }
       }
       if (used == 0)
@@ -428,6 +508,8 @@ ReportInputs gather_report_inputs(const std::vector<std::string>& paths, const r
       throw std::invalid_argument(p.string() + ": no such file or directory");
     } else if (p.extension() == ".h5") {
       add_h5(p);
+    } else if (p.filename() == "checks.csv") {
+      add_checks_csv(p);
     } else if (p.extension() == ".csv") {
       add_explain(p);
     } else {
@@ -572,10 +654,27 @@ OverviewRow overview_row(const reference::CaseComparison& cmp, const std::string
   return r;
 }
 
+void add_checks(OverviewRow& r, const std::vector<IndependentCheckRow>& checks) {
+  for (const IndependentCheckRow& k : checks) {
+    if (k.case_id != r.case_id || k.check == "not checked") continue;
+    r.has_checks = true;
+    if (k.check == "error") continue;  // counted by neither: the case section says why
+    (k.verdict == "pass" ? r.checks_passed : r.checks_failed) += 1;
+    // A ratio that is not a number (0 / 0, a NaN value): nil for a pass, the worst for a fail.
+    double ratio = k.value / k.tolerance;
+    if (std::isnan(ratio)) ratio = k.verdict == "pass" ? 0.0 : std::numeric_limits<double>::infinity();
+    if (r.worst_check.empty() || ratio > r.worst_check_ratio) {
+      r.worst_check = k.check;
+      r.worst_check_ratio = ratio;
+    }
+  }
+}
+
 Table overview_table(const std::vector<OverviewRow>& rows) {
   Table t;
   t.caption = "Overview: sixdof against the NESC family per case (signals inside / outside the family's "
-              "tolerance, or published by a single SIM); the worst signal's deviation in tolerances";
+              "tolerance, or published by a single SIM); the worst signal's deviation in tolerances. Orbital "
+              "cases: their independent checks passed / failed, the worst check's value in tolerances";
   t.header = {"case", "title", "SIMs", "inside", "outside", "no family", "worst signal", "deviation / tolerance",
               "explanation"};
   for (const OverviewRow& r : rows) {
@@ -583,10 +682,16 @@ Table overview_table(const std::vector<OverviewRow>& rows) {
       t.rows.push_back({r.case_id, r.title, r.sims, std::to_string(r.inside), std::to_string(r.outside),
                         std::to_string(r.no_family), r.worst_signal.empty() ? "-" : axis_label(r.worst_signal),
                         r.worst_signal.empty() ? "-" : format_number(r.worst_ratio, 3), r.explanation});
+    else if (r.has_checks)  // orbital: the counts are checks passed / failed, not signals
+      t.rows.push_back({r.case_id, r.title, "none: independent checks",
+                        std::to_string(r.checks_passed) + " checks pass",
+                        std::to_string(r.checks_failed) + " checks fail", "-",
+                        r.worst_check.empty() ? "-" : "check: " + r.worst_check,
+                        r.worst_check.empty() ? "-" : format_number(r.worst_check_ratio, 3), r.explanation});
     else
       t.rows.push_back({r.case_id, r.title, r.sims, "-", "-", "-", "-", "-", r.explanation});
     t.row_link.push_back(r.case_id);
-    t.row_class.push_back(r.outside > 0 ? "outside" : "");
+    t.row_class.push_back(r.outside > 0 || r.checks_failed > 0 ? "outside" : "");
   }
   return t;
 }

@@ -30,23 +30,38 @@
 
 namespace sixdof::report {
 
-struct CaseRun {  // one <case>.h5 of sixdof check / run -o DIR
+struct CaseRun {  // one <case>.h5 of sixdof run -o DIR, or one variant of a check's check.h5
   std::string case_id;
   std::filesystem::path file;
-  RootAttributes attributes;
+  RootAttributes attributes;  // at least run_settings and status
   TimeHistory ours;
+  std::optional<std::size_t> variant;  // its variant in `file` when that is a check store
 };
+
+// One line of a check's checks.csv (reference::write_independent_checks_csv,
+// docs/comparison.md §10): a check with its verdict "pass" or "fail", an
+// "error" line, or a "not checked" line naming an effect in `quantity`.
+struct IndependentCheckRow {
+  std::string case_id, check, quantity;
+  double value = 0.0, tolerance = 0.0;  // NaN where the file has none
+  std::string unit, verdict, tolerance_source, note;
+};
+// Throws std::invalid_argument naming the file (and line) for a file that is
+// not one.
+std::vector<IndependentCheckRow> read_checks_csv(const std::filesystem::path& csv);
 
 struct ReportInputs {
   std::vector<CaseRun> cases;  // in catalog order
   std::vector<std::filesystem::path> stores;
   std::vector<sweeps::ExplanationRow> explanations;
   bool have_explanations = false;  // an explain table was given (even an empty one)
+  std::vector<IndependentCheckRow> checks;  // the orbital cases' checks.csv
 };
 
 // Sorts the command line's inputs: a directory contributes every *.h5 (case
-// file or batch store) and explain.csv in it; a .h5 and a .csv are taken as
-// they are. Throws std::invalid_argument naming the input that is none of these.
+// file, check store or batch store), explain.csv and checks.csv in it; a .h5
+// and a .csv are taken as they are (a check store, kind "check", as its
+// cases, one per variant; a file named checks.csv as the independent checks). Throws std::invalid_argument naming the input that is none of these.
 ReportInputs gather_report_inputs(const std::vector<std::string>& paths, const reference::Catalog& catalog);
 
 struct ReportOptions {
@@ -93,7 +108,15 @@ struct OverviewRow {
   std::string worst_signal;          // "" without a tolerance anywhere
   double worst_ratio = 0.0;          // its deviation / tolerance
   std::string explanation;           // in words, "" without explanation rows
+  // The independent checks (orbital cases, checks.csv): counts and the worst
+  // check by value / tolerance.
+  bool has_checks = false;
+  std::size_t checks_passed = 0, checks_failed = 0;
+  std::string worst_check;
+  double worst_check_ratio = 0.0;
 };
+// Adds `case_id`'s rows of `checks` to its overview row.
+void add_checks(OverviewRow& row, const std::vector<IndependentCheckRow>& checks);
 OverviewRow overview_row(const reference::CaseComparison& cmp, const std::string& title,
                          const std::vector<sweeps::ExplanationRow>& explanations);
 Table overview_table(const std::vector<OverviewRow>& rows);

@@ -70,11 +70,13 @@ void make_out_dir(const fs::path& out) {
   if (ec || !fs::is_directory(out)) throw std::runtime_error(out.string() + ": cannot create output directory: " + ec.message());
 }
 
-// Writes OUT/<id>.csv, OUT/<id>.h5 and OUT/<id>.ic.toml. A failed run still
-// writes what it recorded before failing, with its status, so nothing
+// Writes OUT/<id>.csv, OUT/<id>.ic.toml and, for `run` (`case_h5`), OUT/<id>.h5;
+// `check` keeps every case in OUT/check.h5 instead (one file, not one per
+// case; docs/batch.md says where the .h5's attributes went). A failed run
+// still writes what it recorded before failing, with its status, so nothing
 // computed is lost. The initial conditions go into a side file (NESC-format
 // readers do not accept comment lines) and into the .h5 as an attribute.
-void write_outputs(const batch::CaseRun& run, const fs::path& out, const fs::path& data_dir) {
+void write_outputs(const batch::CaseRun& run, const fs::path& out, const fs::path& data_dir, bool case_h5) {
   const Scenario& s = *run.scenario;
   write_nesc_csv(out / (s.id + ".csv"), run.result.history);
   std::pair<std::string, std::string> ic{"initial_conditions_toml", ""};
@@ -87,6 +89,7 @@ void write_outputs(const batch::CaseRun& run, const fs::path& out, const fs::pat
     // same way (its status says so): record why, keep writing its results.
     ic = {"initial_conditions_error", e.what()};
   }
+  if (!case_h5) return;
   write_time_history_h5(out / (s.id + ".h5"), run.result.history,
                                  {{"case_id", s.id},
                                   {"title", s.title},
@@ -196,7 +199,7 @@ int run_and_report(const CommonOptions& opt, const std::vector<const Scenario*>&
     }
     if (out) {
       try {
-        write_outputs(run, *out, data_dir);
+        write_outputs(run, *out, data_dir, !compare);
       } catch (const std::exception& e) {
         report_error(e);
       }

@@ -67,7 +67,9 @@ TEST(Cli, CheckWritesSummary) {
   // The known F-16 deviations (tests/cases) make --require-inside fail: exit 3.
   EXPECT_NE(o.output.find("outside: "), std::string::npos) << o.output;
   EXPECT_TRUE(fs::exists(out / "summary.csv"));
-  EXPECT_TRUE(fs::exists(out / "atmos-09.h5"));
+  EXPECT_TRUE(fs::exists(out / "check.h5"));
+  EXPECT_TRUE(fs::exists(out / "atmos-09.csv"));
+  EXPECT_FALSE(fs::exists(out / "atmos-09.h5"));  // every case is in check.h5
   fs::remove_all(out);
 }
 

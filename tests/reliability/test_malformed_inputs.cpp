@@ -178,7 +178,7 @@ TEST(ReliabilityNescCsv, DamagedReferenceFileKeepsEverythingCheckComputed) {
   const Outcome o = run_cli("check --all -q -o " + out.string() + " --data " + data.string() + " --cases " + catalog.string());
   expect_one_clear_error(o, 2, {damaged.string(), "ragged row"});
   EXPECT_TRUE(fs::exists(out / "atmos-01.csv"));
-  EXPECT_TRUE(fs::exists(out / "atmos-01.h5"));
+  EXPECT_TRUE(fs::exists(out / "check.h5"));
   EXPECT_TRUE(fs::exists(out / "summary.csv"));
   fs::remove_all(root);
 }

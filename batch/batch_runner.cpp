@@ -252,7 +252,7 @@ BatchReport run_batch(const sweeps::VariantSpec& spec, const reference::Catalog&
   } else {
     if (fs::exists(store_file) && !options.force) refuse_overwrite(store_file, spec);
     const std::vector<CaseLayout> layouts = probe_layouts(spec, variants, catalog, data_dir, lanes_on, probes);
-    StoreHeader header{options.sixdof_version, options.git_revision, spec.name, spec.source_text, spec.seed, {}};
+    StoreHeader header{options.sixdof_version, options.git_revision, spec.name, spec.source_text, spec.seed, {}, ""};
     for (const sweeps::Dispersion& d : spec.dispersions) header.dispersion_parameters.push_back(d.parameter);
     std::map<std::string, std::vector<double>> nominals_of_case;
     for (const std::string& id : spec.cases)

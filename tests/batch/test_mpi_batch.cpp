@@ -104,7 +104,7 @@ batch::BatchOptions single_process() {
 
 TEST(Shards, AbsorbCopiesFinishedVariantsPendingInTheStore) {
   const fs::path d = temp_dir("absorb");
-  batch::StoreHeader h{"v", "r", "test", "spec text", 1, {}};
+  batch::StoreHeader h{"v", "r", "test", "spec text", 1, {}, ""};
   std::vector<batch::VariantRow> rows(4, batch::VariantRow{"case-a", "rk4", 0.1, "equations", "full", "si", 0, -1, {}, {}});
   // 2^17 record times: one variant per chunk (batch::rows_per_chunk), so
   // that the store and the shard each hold some of the chunks.
@@ -198,7 +198,14 @@ TEST(MpiBatch, CasesSharedAcrossRanksWriteTheSingleProcessOutputs) {
   ASSERT_EQ(one.exit_code, 0) << one.output;
   const Outcome two = shell(mpirun(2) + args + (d / "two").string());
   ASSERT_EQ(two.exit_code, 0) << two.output;
-  EXPECT_EQ(two.output, one.output);  // the comparison table, printed once
+  // The comparison table, printed once; the wall time is the machine's.
+  auto without_wall_time = [](std::string text) {
+    const std::size_t end = text.find(" s wall");
+    const std::size_t start = text.rfind(", ", end);
+    if (end != std::string::npos && start != std::string::npos) text.erase(start + 2, end - start - 2);
+    return text;
+  };
+  EXPECT_EQ(without_wall_time(two.output), without_wall_time(one.output));
   for (const char* f : {"summary.csv", "atmos-01.csv", "atmos-02.csv", "atmos-09.csv", "atmos-10.csv"}) {
     ASSERT_TRUE(fs::exists(d / "two" / f)) << f;
     EXPECT_EQ(slurp(d / "two" / f), slurp(d / "one" / f)) << f;

@@ -43,7 +43,7 @@ std::vector<unsigned char> slurp(const fs::path& f) {
 }
 Template make_template(Stage stage) {
   const fs::path file = fuzz::scratch("template-" + std::to_string(static_cast<int>(stage)) + ".h5");
-  batch::StoreHeader h{"0", "fuzz", "fuzz", kSpec, 1, {"aero.CD"}};
+  batch::StoreHeader h{"0", "fuzz", "fuzz", kSpec, 1, {"aero.CD"}, ""};
   std::vector<batch::VariantRow> rows;
   for (int i = 0; i < 5; ++i)
     rows.push_back({i < 3 ? "c1" : "c2", "rk4", 0.01, "equations", "full", "si", 0, i, {0.1 * i}, {1.0}});

@@ -27,7 +27,7 @@ using sixdof::test::catalog;
 // A store of two variants of one case, made directly (no simulation).
 fs::path tiny_store(const fs::path& dir) {
   const fs::path f = dir / "tiny.h5";
-  batch::StoreHeader h{"0", "test", "tiny", "cases = [\"c\"]\n", 1, {}};
+  batch::StoreHeader h{"0", "test", "tiny", "cases = [\"c\"]\n", 1, {}, ""};
   std::vector<batch::VariantRow> rows{{"c", "rk4", 0.01, "equations", "full", "si", 0, -1, {}, {}},
                                       {"c", "euler", 0.01, "equations", "full", "si", 0, -1, {}, {}}};
   std::vector<batch::CaseLayout> cases{{"c", {"altitudeMsl_ft"}, {"ft"}, {0.0, 1.0}}};

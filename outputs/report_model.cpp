@@ -435,7 +435,7 @@ std::vector<IndependentCheckRow> read_checks_csv(const fs::path& csv) {
   std::vector<IndependentCheckRow> out;
   for (std::size_t n = 2; std::getline(in, line); ++n) {
     if (line.empty()) continue;
-    const std::vector<std::string> f = sweeps::split_csv_record(line);
+    const std::vector<std::string> f = io::split_csv_record(line);
     const std::string where = csv.string() + ":" + std::to_string(n);
     if (f.size() != 9) throw std::invalid_argument(where + ": expected 9 fields, found " + std::to_string(f.size()));
     auto number = [&](const std::string& cell) {

@@ -674,8 +674,10 @@ CaseChecks check_orbital_case(const Scenario& scenario, const RunResult& run, co
         if (row.time_s <= 0.0 || row.time_s > scenario.duration_s) continue;
         const std::size_t n = out.checks.size();
         jeod_checks(scenario, row, runs, out.checks);
-        if (out.checks.size() > n) translation = third_bodies = drag = burns = torques = gradient = field = true;
-        if (out.checks.size() > n + 2) rotation = true;
+        // Position and velocity cover what moves the orbit; the rotational
+        // effects only where the attitude and rate were compared too.
+        if (out.checks.size() > n) translation = third_bodies = drag = burns = field = true;
+        if (out.checks.size() > n + 2) rotation = torques = gradient = true;
       }
     }
   } catch (const std::exception& e) {

@@ -101,7 +101,8 @@ TEST(OrbitalChecks, EveryCheckPassesOnTheCasesThatExerciseIt) {
 }
 
 // The unchecked effects are listed, not hidden: 3A has no check of its
-// orbit in the 4x4 field (no JEOD row), 9D none of its pulses themselves.
+// orbit in the 4x4 field (no JEOD row), 9D none of its pulses themselves,
+// 10C none of its rotation.
 TEST(OrbitalChecks, UncheckedEffectsAreListed) {
   const auto unchecked = [](const char* id) {
     const Scenario& s = catalog().find(id);
@@ -111,6 +112,9 @@ TEST(OrbitalChecks, UncheckedEffectsAreListed) {
   EXPECT_EQ(unchecked("orbit-09D"),
             (std::vector<std::string>{"the force pulses themselves", "the torque pulses themselves"}));
   EXPECT_TRUE(unchecked("orbit-02").empty());
+  // 10C's JEOD row judges its orbit; its rotation (JEOD starts it at another
+  // rate) and the elliptic orbit's libration are not judged.
+  EXPECT_EQ(unchecked("orbit-10C"), std::vector<std::string>{"the rotation under the gravity-gradient torque"});
 }
 
 // GM off by 1e-9 in the run moves the orbit by ~0.3 m along track in 8 h,

@@ -71,7 +71,9 @@ std::vector<FamilyColumn> family_columns(const std::vector<std::pair<std::string
   std::vector<FamilyColumn> out;
   for (const auto& [sim, th] : sims)
     for (std::size_t k = 0; k < th.names.size(); ++k) {
-      const bool seen = std::any_of(out.begin(), out.end(), [&](const FamilyColumn& f) { return f.name == th.names[k]; });
+      // The name copied: clang before 16 cannot capture a structured binding.
+      const std::string& name = th.names[k];
+      const bool seen = std::any_of(out.begin(), out.end(), [&](const FamilyColumn& f) { return f.name == name; });
       if (seen) continue;
       const SignalName parts = split_signal_name(th.names[k]);
       out.push_back({th.names[k], k < th.units.size() ? th.units[k] : std::string(parts.unit),

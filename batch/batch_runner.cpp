@@ -28,6 +28,7 @@
 #include "batch/store_lock.hpp"
 #include "core/scenario/run.hpp"
 #include "io/atomic_file.hpp"
+#include "io/csv.hpp"
 #include "reference/catalog.hpp"
 #include "reference/comparison.hpp"
 #include "reference/nesc_csv.hpp"
@@ -35,11 +36,6 @@
 namespace sixdof::batch {
 namespace fs = std::filesystem;
 namespace {
-
-VariantRow row_of(const sweeps::Variant& v) {
-  return {v.case_id, v.integrator, v.step_s, v.atmosphere, v.gravity_direction, v.constants,
-          v.recording_lag_frames, v.sample, v.deltas, {}};
-}
 
 struct Finished {
   std::size_t index = 0;
@@ -67,12 +63,8 @@ std::string host_name() {
   return gethostname(buf, sizeof buf - 1) == 0 ? buf : "?";
 }
 
-std::string grid_key(const VariantRow& r) {
-  std::ostringstream o;
-  o << r.integrator << "," << r.step_s << "," << r.atmosphere << "," << r.gravity_direction << "," << r.constants
-    << "," << r.recording_lag_frames;
-  return o.str();
-}
+// The grid point as one text (a map key, and the stats CSV's grid field).
+std::string grid_key(const VariantRow& r) { return sweeps::grid_point_text(r.grid); }
 
 // The record times of one signal that a statistics task holds at once.
 constexpr std::size_t kStatisticsBytes = 32u << 20;
@@ -127,7 +119,7 @@ std::vector<CaseLayout> probe_layouts(const sweeps::VariantSpec& spec, const std
     std::set<std::string> grid_points_tried;
     std::optional<CaseLayout> layout;
     for (const sweeps::Variant& v : variants) {
-      if (v.case_id != id || !grid_points_tried.insert(grid_key(row_of(v))).second) continue;
+      if (v.case_id != id || !grid_points_tried.insert(grid_key(v)).second) continue;
       Finished f = run_one(spec, v, catalog, data_dir, lanes_on);
       const bool recorded = !f.result.history.names.empty();
       if (recorded) layout = CaseLayout{id, f.result.history.names, f.result.history.units, {}};
@@ -251,7 +243,7 @@ BatchReport run_batch(const sweeps::VariantSpec& spec, const reference::Catalog&
         nominals_of_case[id].push_back(sweeps::nominal_value(d.parameter, catalog.find(id), data_dir));
     std::vector<VariantRow> rows;
     for (const sweeps::Variant& v : variants) {
-      rows.push_back(row_of(v));
+      rows.push_back(v);
       rows.back().nominals = nominals_of_case[v.case_id];
     }
     remove_shards(store_file);
@@ -431,7 +423,9 @@ std::string variant_summary_csv(const StoreReader& store, const fs::path& data_d
   if (progress) progress->phase("summary: case", ids.size(), ids.size());
   std::ostringstream out;
   out.precision(17);
-  out << "variant,case,integrator,step_s,atmosphere,gravity_direction,constants,recording_lag_frames,sample";
+  out << "variant,case";
+  for (const sweeps::GridAxis& axis : sweeps::kGridAxes) out << "," << axis.key;
+  out << ",sample";
   for (const std::string& p : params) out << ",delta:" << p;
   out << ",status,message";
   for (const char* name : kFinal) out << ",final_" << name;
@@ -441,8 +435,9 @@ std::string variant_summary_csv(const StoreReader& store, const fs::path& data_d
     std::string msg = variants[i].message;
     std::replace(msg.begin(), msg.end(), ',', ';');
     std::replace(msg.begin(), msg.end(), '\n', ' ');
-    out << i << "," << r.case_id << "," << r.integrator << "," << r.step_s << "," << r.atmosphere << ","
-        << r.gravity_direction << "," << r.constants << "," << r.recording_lag_frames << "," << r.sample;
+    out << i << "," << r.case_id;
+    for (const std::string& value : r.grid.values) out << "," << io::csv_field(value);  // "table:0,1000,..." holds commas
+    out << "," << r.sample;
     for (double dlt : r.deltas) out << "," << dlt;
     out << "," << to_string(variants[i].status) << "," << msg << lines[i] << "\n";
   }

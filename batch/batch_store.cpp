@@ -350,23 +350,34 @@ void write_layout(const Api& api, hid_t fid, const View& v, bool complete) {
     write_strings(api, vg.get(), name, s);
   };
   strings("case", [](const VariantRow& r) { return r.case_id; });
-  strings("integrator", [](const VariantRow& r) { return r.integrator; });
-  strings("atmosphere", [](const VariantRow& r) { return r.atmosphere; });
-  strings("gravity_direction", [](const VariantRow& r) { return r.gravity_direction; });
-  strings("constants", [](const VariantRow& r) { return r.constants; });
-  std::vector<double> step(n);
-  std::vector<std::int32_t> lag(n);
+  // The grid axes, one column each (sweeps/grid_axes.hpp), typed as the table says.
+  for (const sweeps::GridAxis& axis : sweeps::kGridAxes) {
+    const std::size_t k = static_cast<std::size_t>(axis.id);
+    switch (axis.column) {
+      case sweeps::GridColumn::Text:
+        strings(axis.key, [k](const VariantRow& r) { return r.grid.values[k]; });
+        break;
+      case sweeps::GridColumn::Float64: {
+        std::vector<double> x(n);
+        for (std::size_t i = 0; i < n; ++i) x[i] = std::stod(v.rows[i].grid.values[k]);
+        write_numbers(api, vg.get(), axis.key, H5T_NATIVE_DOUBLE, x, *axis.units ? axis.units : nullptr);
+        break;
+      }
+      case sweeps::GridColumn::Int32: {
+        std::vector<std::int32_t> x(n);
+        for (std::size_t i = 0; i < n; ++i) x[i] = static_cast<std::int32_t>(std::stol(v.rows[i].grid.values[k]));
+        write_numbers(api, vg.get(), axis.key, H5T_NATIVE_INT32, x, *axis.units ? axis.units : nullptr);
+        break;
+      }
+    }
+  }
   std::vector<std::int64_t> sample(n), row(n);
   std::vector<std::int8_t> status(n);
   for (std::size_t i = 0; i < n; ++i) {
-    step[i] = v.rows[i].step_s;
-    lag[i] = v.rows[i].recording_lag_frames;
     sample[i] = v.rows[i].sample;
     row[i] = static_cast<std::int64_t>(v.row_of_variant[i]);
     status[i] = static_cast<std::int8_t>(v.status[i]);
   }
-  write_numbers(api, vg.get(), "step_s", H5T_NATIVE_DOUBLE, step, "s");
-  write_numbers(api, vg.get(), "recording_lag_frames", H5T_NATIVE_INT32, lag);
   write_numbers(api, vg.get(), "sample", H5T_NATIVE_INT64, sample);
   write_numbers(api, vg.get(), "row", H5T_NATIVE_INT64, row);
   {
@@ -435,13 +446,28 @@ View read_view(const Api& api, hid_t fid) {
   v.complete = read_number_attribute<std::uint8_t>(api, fid, "complete", H5T_NATIVE_UINT8) == 1;
   Id vg = api.open_group(fid, "results/variants");
   const auto cases = read_strings(api, vg.get(), "case");
-  const auto integ = read_strings(api, vg.get(), "integrator");
-  const auto atm = read_strings(api, vg.get(), "atmosphere");
-  const auto grav = read_strings(api, vg.get(), "gravity_direction");
-  const auto cons = read_strings(api, vg.get(), "constants");
   v.message = read_strings(api, vg.get(), "message");
-  const auto step = read_numbers<double>(api, vg.get(), "step_s", H5T_NATIVE_DOUBLE);
-  const auto lag = read_numbers<std::int32_t>(api, vg.get(), "recording_lag_frames", H5T_NATIVE_INT32);
+  // One column per grid axis; a column the store lacks (a store made before
+  // the axis existed, when it was fixed at its default) reads as the default.
+  std::array<std::vector<std::string>, sweeps::kGridAxisCount> grid;
+  for (const sweeps::GridAxis& axis : sweeps::kGridAxes) {
+    std::vector<std::string>& column = grid[static_cast<std::size_t>(axis.id)];
+    if (H5Lexists(vg.get(), axis.key, H5P_DEFAULT) <= 0) {
+      column.assign(cases.size(), axis.default_value);
+      continue;
+    }
+    switch (axis.column) {
+      case sweeps::GridColumn::Text: column = read_strings(api, vg.get(), axis.key); break;
+      case sweeps::GridColumn::Float64:
+        for (double x : read_numbers<double>(api, vg.get(), axis.key, H5T_NATIVE_DOUBLE))
+          column.push_back(sweeps::grid_number_text(x));
+        break;
+      case sweeps::GridColumn::Int32:
+        for (std::int32_t x : read_numbers<std::int32_t>(api, vg.get(), axis.key, H5T_NATIVE_INT32))
+          column.push_back(std::to_string(x));
+        break;
+    }
+  }
   const auto sample = read_numbers<std::int64_t>(api, vg.get(), "sample", H5T_NATIVE_INT64);
   const auto row = read_numbers<std::int64_t>(api, vg.get(), "row", H5T_NATIVE_INT64);
   v.status = read_statuses(api, vg.get());
@@ -454,13 +480,18 @@ View read_view(const Api& api, hid_t fid) {
     nominals.push_back(read_numbers<double>(api, ng.get(), p, H5T_NATIVE_DOUBLE));
   }
   const std::size_t n = cases.size();
-  bool same = integ.size() == n && atm.size() == n && grav.size() == n && cons.size() == n && v.message.size() == n &&
-              step.size() == n && lag.size() == n && sample.size() == n && row.size() == n && v.status.size() == n;
+  bool same = v.message.size() == n && sample.size() == n && row.size() == n && v.status.size() == n;
+  for (const auto& column : grid) same = same && column.size() == n;
   for (const auto& d : deltas) same = same && d.size() == n;
   for (const auto& d : nominals) same = same && d.size() == n;
   if (!same) api.fail("results/variants: the per-variant datasets differ in length");
   for (std::size_t i = 0; i < n; ++i) {
-    v.rows.push_back({cases[i], integ[i], step[i], atm[i], grav[i], cons[i], lag[i], sample[i], {}, {}});
+    VariantRow r;
+    r.index = i;
+    r.case_id = cases[i];
+    for (std::size_t k = 0; k < sweeps::kGridAxisCount; ++k) r.grid.values[k] = grid[k][i];
+    r.sample = sample[i];
+    v.rows.push_back(std::move(r));
     for (const auto& d : deltas) v.rows.back().deltas.push_back(d[i]);
     for (const auto& d : nominals) v.rows.back().nominals.push_back(d[i]);
   }

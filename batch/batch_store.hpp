@@ -4,9 +4,10 @@
 //                             complete (0 or 1), store_id (uint64); kind
 //                             ("check": the cases of one sixdof check, one
 //                             variant each; absent for sweeps and MC)
-//   /results/variants/        one entry per variant: case, integrator, step_s,
-//                             atmosphere, gravity_direction, constants,
-//                             recording_lag_frames, sample, row, status (enum
+//   /results/variants/        one entry per variant: case, one column per
+//                             grid axis (sweeps/grid_axes.hpp: integrator,
+//                             step_s, atmosphere, ..., inertia_rate_term),
+//                             sample, row, status (enum
 //                             pending/ok/failed), message (UTF-8);
 //                             dispersed/<parameter> (the delta),
 //                             nominal/<parameter> (what it is added to)
@@ -44,22 +45,14 @@
 
 #include "batch/store_types.hpp"
 #include "core/recording/time_history.hpp"
+#include "sweeps/variant.hpp"
 
 namespace sixdof::batch {
 
-// What the store needs to know of each variant to lay out the file.
-struct VariantRow {
-  std::string case_id;
-  std::string integrator;
-  double step_s = 0.0;
-  std::string atmosphere;
-  std::string gravity_direction;
-  std::string constants;
-  std::int32_t recording_lag_frames = 0;
-  std::int64_t sample = -1;
-  std::vector<double> deltas;    // one per dispersion parameter
-  std::vector<double> nominals;  // the value each delta is added to (NaN: none)
-};
+// What the store needs to know of each variant to lay out the file: the
+// variant itself (case, grid point, sample, deltas) and the nominal beside
+// each delta. Read back, index is the variant's position.
+using VariantRow = sweeps::Variant;
 
 struct CaseLayout {
   std::string case_id;

@@ -14,7 +14,7 @@ std::vector<double> record_times_s(const Scenario& s, std::size_t stride) {
 }
 
 void write_case_runs_store(const std::filesystem::path& file, const std::vector<CaseRun>& runs,
-                           const CaseRunChoices& choices, const std::string& sixdof_version,
+                           const sweeps::GridPoint& grid, const std::string& sixdof_version,
                            const std::string& git_revision, const std::string& description) {
   StoreHeader header;
   header.sixdof_version = sixdof_version;
@@ -28,11 +28,10 @@ void write_case_runs_store(const std::filesystem::path& file, const std::vector<
     const Scenario& s = *run.scenario;
     VariantRow row;
     row.case_id = s.id;
-    row.integrator = choices.integrator;
-    row.step_s = run.settings.step_from_scenario ? s.default_step_s : run.settings.step_s;
-    row.atmosphere = choices.atmosphere;
-    row.gravity_direction = choices.gravity_direction;
-    row.constants = choices.constants;
+    row.index = rows.size();
+    row.grid = grid;
+    row.grid[sweeps::GridAxisId::Step] =
+        sweeps::grid_number_text(run.settings.step_from_scenario ? s.default_step_s : run.settings.step_s);
     rows.push_back(row);
     const TimeHistory& h = run.result.history;
     layouts.push_back(CaseLayout{s.id, h.names, h.units, record_times_s(s), 1});

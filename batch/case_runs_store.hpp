@@ -7,20 +7,17 @@
 #include <vector>
 
 #include "batch/case_runner.hpp"
+#include "sweeps/grid_axes.hpp"
 
 namespace sixdof::batch {
 
-// The choice names the variant table records (the run's settings in the
-// words of a variant spec: "rk4", "equations", "full", "si").
-struct CaseRunChoices {
-  std::string integrator, atmosphere, gravity_direction, constants;
-};
-
 // Writes the finished store `file` (through the store's own crash-safe
-// protocol). A case that recorded nothing is stored with its status and
+// protocol), every case at the grid point `grid` (the run's settings as a
+// variant spec words them; "0", the case's own step, is recorded as that
+// step). A case that recorded nothing is stored with its status and
 // message and no signals. StoreError naming the file on failure.
 void write_case_runs_store(const std::filesystem::path& file, const std::vector<CaseRun>& runs,
-                           const CaseRunChoices& choices, const std::string& sixdof_version,
+                           const sweeps::GridPoint& grid, const std::string& sixdof_version,
                            const std::string& git_revision, const std::string& description);
 
 // The record times of a case: every record_interval_s up to duration_s,

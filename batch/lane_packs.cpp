@@ -2,7 +2,7 @@
 
 #include <map>
 #include <string>
-#include <tuple>
+#include <utility>
 
 #include "core/lanes/atmospheric_pack.hpp"
 #include "core/scenario/run.hpp"
@@ -16,7 +16,7 @@ std::vector<std::vector<std::size_t>> plan_work_units(const std::vector<sweeps::
   std::vector<std::vector<std::size_t>> units;
   const bool packing = lanes >= 2 && lanes::supported_width(static_cast<std::size_t>(lanes));
   // Variants that differ only by their sample share a key (the grid point).
-  using Key = std::tuple<std::string, std::string, double, std::string, std::string, std::string, int>;
+  using Key = std::pair<std::string, sweeps::GridPoint>;
   std::map<Key, std::vector<std::size_t>> open;  // a pack being filled, per grid point
   for (std::size_t i : indices) {
     const sweeps::Variant& v = variants[i];
@@ -25,8 +25,8 @@ std::vector<std::vector<std::size_t>> plan_work_units(const std::vector<sweeps::
       // The nominal case and the grid choices decide; a dispersion changes
       // neither the flight model nor the integrator.
       RunSettings rs;
-      rs.integrator = integrator_from_name(v.integrator);
-      rs.recording_lag_steps = v.recording_lag_frames;
+      Scenario scratch;  // the grid's constants set would rescale it; eligibility reads only the settings
+      sweeps::apply_grid_point(v.grid, scratch, rs);
       eligible = lanes::lane_eligible(catalog.find(v.case_id), rs);
     }
     if (!eligible) {
@@ -34,8 +34,7 @@ std::vector<std::vector<std::size_t>> plan_work_units(const std::vector<sweeps::
       continue;
     }
     std::vector<std::size_t>& pack =
-        open[Key{v.case_id, v.integrator, v.step_s, v.atmosphere, v.gravity_direction, v.constants,
-                 v.recording_lag_frames}];
+        open[Key{v.case_id, v.grid}];
     pack.push_back(i);
     if (pack.size() == static_cast<std::size_t>(lanes)) {
       units.push_back(std::move(pack));

@@ -33,12 +33,13 @@ int cmd_batch(const CommonOptions& opt, const BatchCommandOptions& b) {
       spec.cases.clear();
       for (const Scenario* s : catalog.runnable()) spec.cases.push_back(s->id);
     }
-    if (!b.integrators.empty()) spec.integrators = b.integrators;
-    if (!b.steps_s.empty()) spec.steps_s = b.steps_s;
-    if (!b.atmospheres.empty()) spec.atmospheres = b.atmospheres;
-    if (!b.gravity_directions.empty()) spec.gravity_directions = b.gravity_directions;
-    if (!b.constants.empty()) spec.constants = b.constants;
-    if (!b.lags.empty()) spec.recording_lag_frames = b.lags;
+    for (const sweeps::GridAxis& axis : sweeps::kGridAxes) {
+      const auto& given = b.grid[static_cast<std::size_t>(axis.id)];
+      if (given.empty()) continue;
+      std::vector<std::string>& values = spec.values(axis.id);
+      values.clear();
+      for (const std::string& v : given) values.push_back(sweeps::canonical_value(axis, v));
+    }
     std::ostringstream text;
     text << "# sixdof " << b.command << " from command-line options\n" << b.option_text << "\n";
     spec.source_text = text.str();

@@ -87,7 +87,7 @@ Samples samples_of(const reference::Catalog& catalog, const fs::path& data, cons
                    double step_s) {
   sweeps::VariantSpec spec;
   spec.cases = {id};
-  spec.steps_s = {step_s};
+  spec.values(sweeps::GridAxisId::Step) = {sweeps::grid_number_text(step_s)};
   spec.samples = w;
   spec.seed = 1;
   sweeps::Dispersion d;

@@ -36,20 +36,13 @@ namespace sixdof::cli {
 namespace fs = std::filesystem;
 RunSettings run_settings(const CommonOptions& opt) {
   RunSettings s;
-  s.integrator = integrator_from_name(opt.integrator);
-  if (opt.step_s) {
-    if (!(*opt.step_s > 0.0)) throw std::invalid_argument("--step must be positive");
-    s.step_s = *opt.step_s;
-    s.step_from_scenario = false;
-  } else {
-    s.step_from_scenario = true;
+  Scenario unused;  // only the constants set, which has no run option, changes the scenario
+  for (const sweeps::GridAxis& axis : sweeps::kGridAxes) {
+    if (!axis.run_option) continue;
+    axis.check(opt.grid[axis.id]);
+    axis.apply(opt.grid[axis.id], unused, s);
   }
-  s.atmosphere = sweeps::parse_atmosphere_form(opt.atmosphere);
   s.stop_outside_tables = opt.stop_outside_tables;
-  sweeps::apply_control_law_timing(opt.control_law, s);
-  s.gravity_direction = sweeps::parse_gravity_direction(opt.gravity_direction);
-  s.trim_definition = trim_definition_from_name(opt.trim_definition);
-  s.rocket.inertia_rate = inertia_rate_term_from_name(opt.inertia_rate_term);
   return s;
 }
 
@@ -224,7 +217,7 @@ int run_and_report(const CommonOptions& opt, const std::vector<const Scenario*>&
     try {
       // Every case of the check in one store of the batch layout (export, report, h5py).
       batch::write_case_runs_store(*out / "check.h5", runs,
-                                   {opt.integrator, opt.atmosphere, opt.gravity_direction, "si"}, SIXDOF_VERSION,
+                                   opt.grid, SIXDOF_VERSION,
                                    SIXDOF_GIT_REVISION, "# sixdof check: " + sweeps::describe(settings) + "\n");
     } catch (const std::exception& e) {
       report_error(e);

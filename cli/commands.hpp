@@ -1,15 +1,15 @@
 // The sixdof subcommands, separate from main.cpp so that only main.cpp pays
 // for CLI11's headers. Each returns the process exit code.
 #pragma once
+#include <array>
 #include <filesystem>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-namespace sixdof {
-struct RunSettings;
-}
+#include "sweeps/grid_axes.hpp"
+
 namespace sixdof::reference {
 class Catalog;
 }
@@ -24,14 +24,10 @@ struct UsageError : std::invalid_argument {
 struct CommonOptions {
   std::optional<std::string> data_dir;   // --data
   std::optional<std::string> cases_dir;  // --cases
-  std::string integrator = "rk4";
-  std::optional<double> step_s;  // unset: each case's own step
-  std::string atmosphere = "equations";
-  std::string gravity_direction = "full";
-  std::string trim_definition = "hold-local-level";
-  std::string inertia_rate_term = "omitted";
+  // --integrator, --step, --atmosphere, ...: the grid axes that have a run
+  // option (sweeps/grid_axes.hpp); the others stay at their defaults.
+  sweeps::GridPoint grid;
   bool stop_outside_tables = false;  // RunSettings::stop_outside_tables
-  std::string control_law = "step";  // --control-law: step | continuous | <frame s>
   bool quiet = false;
 };
 
@@ -79,9 +75,9 @@ struct BatchCommandOptions {
   bool force = false;
   bool no_lanes = false;               // every variant on the scalar path (benchmarking, testing)
   std::optional<long> sample;
-  std::vector<std::string> cases, integrators, atmospheres, gravity_directions, constants;
-  std::vector<double> steps_s;
-  std::vector<int> lags;
+  std::vector<std::string> cases;
+  // --integrators, --steps, ...: the values of each grid axis (empty: the default)
+  std::array<std::vector<std::string>, sweeps::kGridAxisCount> grid;
   std::string option_text;             // the options as given, stored with the results
 };
 int cmd_batch(const CommonOptions& opt, const BatchCommandOptions& b);

@@ -5,11 +5,8 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
-#include "core/integrators/steppers.hpp"
-#include "core/scenario/rocket_options.hpp"
-#include "core/trim/trim_definition.hpp"
 #include "reference/nearest_name.hpp"
-#include "sweeps/variant_options.hpp"
+#include "sweeps/grid_axes.hpp"
 
 namespace {
 
@@ -23,6 +20,21 @@ bool is_number(const std::string& s) {
   char* end = nullptr;
   std::strtod(s.c_str(), &end);
   return !s.empty() && end && *end == '\0';
+}
+
+// A grid axis's value checked while the command line is parsed, so that a bad
+// one is a usage error like any other.
+CLI::Validator grid_value_validator(const sixdof::sweeps::GridAxis& axis) {
+  return CLI::Validator(
+      [&axis](std::string& value) -> std::string {
+        try {
+          axis.check(value);
+          return {};
+        } catch (const std::exception& e) {
+          return e.what();
+        }
+      },
+      "", "");
 }
 
 // A usage error as one "sixdof: error:" line that names the bad command or
@@ -75,29 +87,13 @@ int main(int argc, char** argv) {
     sub->add_option("--cases", opt.cases_dir, "scenario catalog directory (default: $SIXDOF_CASES, then reference/cases)");
     sub->add_flag("-q,--quiet", opt.quiet, "print only errors and the final summary");
     if (!with_run_settings) return;
-    std::string integrators;  // from the integrator table (core/integrators/steppers.hpp)
-    for (const sixdof::IntegratorInfo& i : sixdof::kIntegrators)
-      integrators += std::string(integrators.empty() ? "" : "\n  ") + i.name + ": " + i.words + " (order " +
-                     std::to_string(i.order) + ")";
-    sub->add_option("--integrator", opt.integrator, integrators)->capture_default_str();
-    sub->add_option("--step", opt.step_s, "integration step [s] (initial step for dp54 and rkf78); default: the case's own (5 ms atmospheric, 1 s orbital)");
-    sub->add_option("--atmosphere", opt.atmosphere,
-                    "equations | table-<step>m (e.g. table-1000m) | table-1000m-500m | table:<metres,...>;\n"
-                    "  suffix +english-sea-level for the rounded English sea-level constants (SIM 05, F-16 cases),\n"
-                    "  then +vacuum-above-86km or +isothermal-above-86km for the air above 86 km (case 17)")
-        ->capture_default_str();
-    sub->add_option("--gravity-direction", opt.gravity_direction, sixdof::sweeps::gravity_direction_names())
-        ->capture_default_str();
-    sub->add_option("--trim-definition", opt.trim_definition, "aircraft trim: " + sixdof::trim_definition_names())
-        ->capture_default_str();
-    sub->add_option("--inertia-rate-term", opt.inertia_rate_term,
-                    "case 17: the k J-dot omega term of Euler's equation with varying inertia: " +
-                        sixdof::inertia_rate_term_names())
-        ->capture_default_str();
-    sub->add_option("--control-law", opt.control_law,
-                    "aircraft control law: step (sampled at every integration step, held through its stages) |\n"
-                    "  continuous (in every derivative evaluation) | <frame s> (sampled every so many s)")
-        ->capture_default_str();
+    // One option per grid axis that has a run option, from the axis table;
+    // a bad value is a usage error naming the option.
+    for (const sixdof::sweeps::GridAxis& axis : sixdof::sweeps::kGridAxes)
+      if (axis.run_option)
+        sub->add_option(axis.run_option, opt.grid[axis.id], std::string(axis.words) + ": " + axis.accepted())
+            ->capture_default_str()
+            ->check(grid_value_validator(axis));
     sub->add_flag("--stop-outside-tables", opt.stop_outside_tables,
                   "fail a case when a DAVE-ML table input leaves its breakpoints (default: hold the end value)");
   };
@@ -181,13 +177,11 @@ int main(int argc, char** argv) {
     sub->add_flag("--force", b.force, "replace an existing store of another spec, or an unfinished one (starting over)");
     sub->add_flag("--no-lanes", b.no_lanes, "run every variant alone on the scalar path (agrees with the lane path to 1e-12; for benchmarks and checks)");
     sub->add_option("--case", b.cases, "case ids (or 'all'), instead of a spec file");
-    sub->add_option("--integrators", b.integrators, "grid: integrators (" + sixdof::integrator_names() + ")")->delimiter(',');
-    sub->add_option("--steps", b.steps_s, "grid: steps [s]")->delimiter(',');
-    sub->add_option("--atmospheres", b.atmospheres, "grid: atmosphere forms")->delimiter(',');
-    sub->add_option("--gravity-directions", b.gravity_directions, "grid: " + sixdof::sweeps::gravity_direction_names())
-        ->delimiter(',');
-    sub->add_option("--constants", b.constants, "grid: si, spreadsheet")->delimiter(',');
-    sub->add_option("--lags", b.lags, "grid: recording lag in integration frames")->delimiter(',');
+    for (const sixdof::sweeps::GridAxis& axis : sixdof::sweeps::kGridAxes)
+      sub->add_option(axis.batch_option, b.grid[static_cast<std::size_t>(axis.id)],
+                      std::string("grid: ") + axis.words + " (" + axis.accepted() + ")")
+          ->delimiter(',')
+          ->check(grid_value_validator(axis));
     sub->add_option("--data", opt.data_dir, "NESC data directory");
     sub->add_option("--cases", opt.cases_dir, "scenario catalog directory");
     sub->add_flag("-q,--quiet", opt.quiet, "no progress display");

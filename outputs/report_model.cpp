@@ -421,6 +421,17 @@ std::string setting_text(const std::vector<std::string>& names, const std::vecto
   return join(parts, ", ");
 }
 
+// A run's grid point in words: the integrator and step, then only the axes
+// off their defaults (most cases never move the trim or the upper atmosphere).
+std::string grid_point_words(const batch::VariantRow& r) {
+  std::vector<std::string> parts;
+  for (const sweeps::GridAxis& axis : sweeps::kGridAxes)
+    if (axis.id == sweeps::GridAxisId::Integrator || axis.id == sweeps::GridAxisId::Step ||
+        r.grid[axis.id] != axis.default_value)
+      parts.push_back(std::string(axis.label) + " " + r.grid[axis.id]);
+  return join(parts, ", ");
+}
+
 }  // namespace
 
 // ---- inputs ---------------------------------------------------------------
@@ -463,7 +474,7 @@ ReportInputs gather_report_inputs(const std::vector<std::string>& paths, const r
         const std::string status = sv.message.empty() ? batch::to_string(sv.status) : sv.message;
         in.cases.push_back({sv.row.case_id, f,
                             {{"case_id", sv.row.case_id},
-                             {"run_settings", setting_text(kGridSettings, grid_values(sv.row))},
+                             {"run_settings", grid_point_words(sv.row)},
                              {"status", status}},
                             store.history(v), v});
       }
@@ -737,12 +748,14 @@ std::map<std::size_t, VariantVerdict> read_variant_summary(const fs::path& csv) 
   return out;
 }
 
-const std::vector<std::string> kGridSettings{"integrator", "step [s]", "atmosphere", "gravity", "constants",
-                                             "recording lag [frames]"};
+const std::vector<std::string> kGridSettings = [] {
+  std::vector<std::string> labels;  // the axis table's (sweeps/grid_axes.hpp)
+  for (const sweeps::GridAxis& axis : sweeps::kGridAxes) labels.push_back(axis.label);
+  return labels;
+}();
 
 std::vector<std::string> grid_values(const batch::VariantRow& r) {
-  return {r.integrator, format_number(r.step_s, 6), r.atmosphere, r.gravity_direction, r.constants,
-          std::to_string(r.recording_lag_frames)};
+  return {r.grid.values.begin(), r.grid.values.end()};
 }
 
 SweepAxes sweep_axes(const std::vector<batch::VariantRow>& rows) {
@@ -756,7 +769,7 @@ SweepAxes sweep_axes(const std::vector<batch::VariantRow>& rows) {
     if (distinct.size() > 1) {
       a.varied.push_back(kGridSettings[k]);
       a.values.push_back(distinct);
-    } else if (!distinct.empty()) {
+    } else if (!distinct.empty() && distinct.front() != sweeps::kGridAxes[k].default_value) {
       a.fixed.push_back(kGridSettings[k]);
       a.fixed_values.push_back(distinct.front());
     }
@@ -786,8 +799,10 @@ std::size_t choose_baseline(const std::vector<std::size_t>& variants, const std:
     // Among equals, the most accurate integration: the highest order, then
     // the smallest step (adaptive schemes: the first step, of no weight).
     const batch::VariantRow &ra = all.at(a).row, &rb = all.at(b).row;
-    if (order(ra.integrator) != order(rb.integrator)) return order(ra.integrator) > order(rb.integrator);
-    if (ra.step_s != rb.step_s) return ra.step_s < rb.step_s;
+    const std::string &ia_name = ra.grid[sweeps::GridAxisId::Integrator], &ib_name = rb.grid[sweeps::GridAxisId::Integrator];
+    if (order(ia_name) != order(ib_name)) return order(ia_name) > order(ib_name);
+    const double ha = std::stod(ra.grid[sweeps::GridAxisId::Step]), hb = std::stod(rb.grid[sweeps::GridAxisId::Step]);
+    if (ha != hb) return ha < hb;
     return va && ia->second.worst_ratio < ib->second.worst_ratio;
   };
   for (std::size_t v : variants)
@@ -843,8 +858,9 @@ Section sweep_section(const std::string& store_name, const batch::CaseData& d,
                                  std::to_string(failed) + " failed. Varied: " +
                                  (axes.varied.empty() ? std::string("none") : join(axes.varied, ", ")) +
                                  ". Fixed for every variant: " +
-                                 (axes.fixed.empty() ? std::string("none") : setting_text(axes.fixed, axes.fixed_values)) +
-                                 "."});
+                                 (axes.fixed.empty() ? std::string("")
+                                                     : setting_text(axes.fixed, axes.fixed_values) + "; ") +
+                                 "every other axis at its default."});
   sec.blocks.push_back(Paragraph{
       "Baseline: variant " + std::to_string(base) + " (" + setting_text(axes.varied, base_values) + ")" +
       (chosen ? std::string(", the successful variant with the most signals inside the NESC family and the fewest "

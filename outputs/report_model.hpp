@@ -142,7 +142,8 @@ std::map<std::size_t, VariantVerdict> read_variant_summary(const std::filesystem
 
 // The grid settings a sweep varies, and those it keeps (listed once).
 struct SweepAxes {
-  std::vector<std::string> varied, fixed;           // setting names ("integrator", "step [s]")
+  std::vector<std::string> varied;                  // setting names ("integrator", "step [s]")
+  std::vector<std::string> fixed;                   // the settings not varied and not at their default
   std::vector<std::string> fixed_values;            // the value of each fixed setting
   std::vector<std::vector<std::string>> values;     // per varied setting, its distinct values in order
 };

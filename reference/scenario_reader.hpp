@@ -120,6 +120,9 @@ class ScenarioReader {
 
   // Every key of t must be in `allowed`: a misspelt key is an error, never ignored.
   void only_keys(const toml::table& t, std::initializer_list<const char*> allowed, const std::string& path) const {
+    only_keys(t, std::vector<const char*>(allowed), path);
+  }
+  void only_keys(const toml::table& t, const std::vector<const char*>& allowed, const std::string& path) const {
     for (const auto& [k, v] : t) {
       // The key is named (not the binding k) inside the lambda: clang before
       // 16 cannot capture structured bindings (the sanitizer/fuzz build).

@@ -1,4 +1,4 @@
-add_library(sixdof_sweeps STATIC variant_options.cpp variant_spec.cpp explain.cpp sensitivity.cpp)
+add_library(sixdof_sweeps STATIC grid_axes.cpp variant_options.cpp variant_spec.cpp explain.cpp sensitivity.cpp)
 target_include_directories(sixdof_sweeps PUBLIC ${CMAKE_SOURCE_DIR} ${RANDOM123_INCLUDE_DIR})
 target_link_libraries(sixdof_sweeps PUBLIC sixdof_core sixdof_io sixdof_reference TBB::tbb PRIVATE PkgConfig::TOMLPP)
 

@@ -38,10 +38,11 @@ std::size_t time_index(const std::vector<double>& time_s, double t, const fs::pa
 }  // namespace
 
 std::string grid_label(const batch::VariantRow& r) {
-  std::ostringstream o;
-  o << r.integrator << " " << r.step_s << " s, atmosphere " << r.atmosphere << ", gravity " << r.gravity_direction
-    << ", constants " << r.constants << ", lag " << r.recording_lag_frames;
-  return o.str();
+  std::string out;  // the axes off their defaults, in the axis table's words: "integrator euler, step [s] 0.01"
+  for (const sweeps::GridAxis& axis : sweeps::kGridAxes)
+    if (r.grid[axis.id] != axis.default_value)
+      out += (out.empty() ? "" : ", ") + std::string(axis.label) + " " + r.grid[axis.id];
+  return out.empty() ? "every axis at its default" : out;
 }
 
 StoreSensitivity store_sensitivity(const fs::path& store, const std::vector<double>& times,

@@ -14,9 +14,8 @@
 
 namespace sixdof::sweeps {
 
-// The grid point of a variant as one readable key (integrator, step,
-// atmosphere, gravity, constants, lag): samples with the same key are one
-// Monte-Carlo population.
+// The grid point of a variant as one readable key (the axes off their
+// defaults): samples with the same key are one Monte-Carlo population.
 std::string grid_label(const batch::VariantRow& r);
 
 struct StoreSensitivityRow {

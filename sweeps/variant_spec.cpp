@@ -123,10 +123,12 @@ std::string scenario_number_refusal(const Scenario& s, const std::string& name) 
 }
 
 // A grid value other than the default on an axis the case's kind does not honour.
-void check_axis(const Scenario& s, RunAxis axis, bool varied) {
-  if (varied && !honours(s.kind, axis))
-    throw SpecError("grid." + std::string(run_axis_name(axis)) + ": the " + std::string(kind_name(s.kind)) +
-                    " flight of case " + s.id + " does not use it (no value but the default applies to it)");
+void check_axis(const Scenario& s, const GridAxis& axis, const std::string& value) {
+  for (RunAxis r : departs_on(axis, value))
+    if (!honours(s.kind, r))
+      throw SpecError("grid." + std::string(axis.key) + " = \"" + value + "\": the " + std::string(kind_name(s.kind)) +
+                      " flight of case " + s.id + " does not use its " + std::string(run_axis_name(r)) +
+                      " (no value but the default applies to it)");
 }
 
 }  // namespace
@@ -154,9 +156,16 @@ void validate(const VariantSpec& spec, const reference::Catalog& catalog, const 
     const Scenario& s = catalog.find(id);
     if (!s.runnable) throw SpecError("case " + id + " is not runnable yet: " + s.not_runnable_reason);
   }
-  for (const std::string& i : spec.integrators) integrator_from_name(i);
-  for (double h : spec.steps_s)
-    if (!(h >= 0.0 && std::isfinite(h))) throw SpecError("step sizes must be positive (or 0 for the case's own step)");
+  for (const GridAxis& axis : kGridAxes) {
+    if (spec.values(axis.id).empty()) throw SpecError(std::string("grid.") + axis.key + " holds no value");
+    for (const std::string& v : spec.values(axis.id)) {
+      try {
+        axis.check(v);
+      } catch (const std::invalid_argument& e) {
+        throw SpecError(std::string("grid.") + axis.key + ": " + e.what());
+      }
+    }
+  }
   const ErrorControl& ec = spec.error_control;
   for (double v : {ec.rtol, ec.atol, ec.min_step_s, ec.max_step_s})
     if (!(v > 0.0 && std::isfinite(v))) throw SpecError("error_control values must be positive and finite");
@@ -170,10 +179,8 @@ void validate(const VariantSpec& spec, const reference::Catalog& catalog, const 
   // Every variant is held in memory while the batch runs (its row, status
   // and message: kBytesPerVariant, measured, docs/batch.md); the batch may
   // use at most a quarter of the machine's memory for them.
-  const double variants = static_cast<double>(std::max<long>(spec.samples, 1)) * static_cast<double>(spec.cases.size()) *
-                          static_cast<double>(spec.integrators.size() * spec.steps_s.size() * spec.atmospheres.size() *
-                                              spec.gravity_directions.size() * spec.constants.size() *
-                                              spec.recording_lag_frames.size());
+  double variants = static_cast<double>(std::max<long>(spec.samples, 1)) * static_cast<double>(spec.cases.size());
+  for (const auto& values : spec.grid) variants *= static_cast<double>(values.size());
   if (const double limit = max_variants_for_this_machine(); variants > limit) {
     std::ostringstream m;
     m.precision(3);
@@ -181,22 +188,13 @@ void validate(const VariantSpec& spec, const reference::Catalog& catalog, const 
       << " (a quarter of its memory at " << kBytesPerVariant << " bytes a variant): split the batch";
     throw SpecError(m.str());
   }
-  // What the grid varies away from the defaults, for the per-case check of the axes below.
-  bool atmosphere_varied = false, upper_atmosphere_varied = false;
-  for (const std::string& a : spec.atmospheres) {
-    const Atmosphere parsed = parse_atmosphere_form(a);
-    upper_atmosphere_varied = upper_atmosphere_varied || parsed.above_86km() != Above86km::Standard;
-    atmosphere_varied = atmosphere_varied || parsed.form() != Atmosphere::Form::Equations ||
-                        parsed.sea_level() != SeaLevelSet::Standard;
-  }
-  const bool gravity_direction_varied = std::any_of(spec.gravity_directions.begin(), spec.gravity_directions.end(),
-                                                    [](const std::string& g) { return g != "full"; });
-  const bool constants_varied =
-      std::any_of(spec.constants.begin(), spec.constants.end(), [](const std::string& c) { return c != "si"; });
-  for (const std::string& g : spec.gravity_directions) parse_gravity_direction(g);
-  for (const std::string& c : spec.constants) parse_constants_set(c);
-  for (int lag : spec.recording_lag_frames)
-    if (lag < 0) throw SpecError("recording_lag_frames must be >= 0");
+  // The air above 86 km in one place: a form's suffix or the upper_atmosphere axis.
+  const bool suffix_given = std::any_of(
+      spec.values(GridAxisId::Atmosphere).begin(), spec.values(GridAxisId::Atmosphere).end(),
+      [](const std::string& a) { return parse_atmosphere_form(a).above_86km() != Above86km::Standard; });
+  const auto& upper = spec.values(GridAxisId::UpperAtmosphere);
+  if (suffix_given && std::any_of(upper.begin(), upper.end(), [](const std::string& u) { return u != "standard"; }))
+    throw SpecError("grid.atmosphere has an above-86km suffix and grid.upper_atmosphere a value: give the air above 86 km in one of them");
   if (spec.record_interval_s != 0.0) {
     if (!(spec.record_interval_s > 0.0 && std::isfinite(spec.record_interval_s)))
       throw SpecError("record_interval_s must be positive");
@@ -217,10 +215,8 @@ void validate(const VariantSpec& spec, const reference::Catalog& catalog, const 
   // Every axis and every dispersion means something for every case it reaches.
   for (const std::string& id : spec.cases) {
     const Scenario& s = catalog.find(id);
-    check_axis(s, RunAxis::Atmosphere, atmosphere_varied);
-    check_axis(s, RunAxis::UpperAtmosphere, upper_atmosphere_varied);
-    check_axis(s, RunAxis::GravityDirection, gravity_direction_varied);
-    check_axis(s, RunAxis::Constants, constants_varied);
+    for (const GridAxis& axis : kGridAxes)
+      for (const std::string& v : spec.values(axis.id)) check_axis(s, axis, v);
     for (const Dispersion& d : spec.dispersions) {
       if (const auto c = model_constant_of(d.parameter)) {
         std::string why = model_constant_refusal(s, *c);
@@ -286,19 +282,26 @@ VariantSpec read_variant_spec(const std::filesystem::path& file, const reference
     if (const toml::node* g = root.get("grid")) {
       if (!g->is_table()) r.fail(g, "[grid] must be a table");
       const toml::table& grid = *g->as_table();
-      r.only_keys(grid, {"integrator", "step_s", "atmosphere", "gravity_direction", "constants", "recording_lag_frames"},
-                  "grid");
-      spec.integrators = string_list(r, grid, "integrator", "grid.integrator", spec.integrators);
-      spec.steps_s = number_list(r, grid, "step_s", "grid.step_s", spec.steps_s);
-      spec.atmospheres = string_list(r, grid, "atmosphere", "grid.atmosphere", spec.atmospheres);
-      spec.gravity_directions = string_list(r, grid, "gravity_direction", "grid.gravity_direction", spec.gravity_directions);
-      spec.constants = string_list(r, grid, "constants", "grid.constants", spec.constants);
-      spec.recording_lag_frames.clear();
-      for (double v : number_list(r, grid, "recording_lag_frames", "grid.recording_lag_frames", {0.0})) {
-        // Checked before the conversion: a double outside int's range does not convert.
-        if (!(v >= 0.0 && v <= 1e6 && v == std::floor(v)))
-          r.fail(grid.get("recording_lag_frames"), "grid.recording_lag_frames must hold whole numbers in 0..1000000");
-        spec.recording_lag_frames.push_back(static_cast<int>(v));
+      std::vector<const char*> keys;
+      for (const GridAxis& axis : kGridAxes) keys.push_back(axis.key);
+      r.only_keys(grid, keys, "grid");
+      for (const GridAxis& axis : kGridAxes) {
+        const std::string path = std::string("grid.") + axis.key;
+        std::vector<std::string>& values = spec.values(axis.id);
+        if (!grid.get(axis.key)) continue;
+        if (axis.column == GridColumn::Text) {
+          values = string_list(r, grid, axis.key, path, {});
+        } else {
+          values.clear();
+          for (double v : number_list(r, grid, axis.key, path, {})) values.push_back(grid_number_text(v));
+        }
+        for (const std::string& v : values) {
+          try {
+            axis.check(v);
+          } catch (const std::invalid_argument& e) {
+            r.fail(grid.get(axis.key), path + ": " + e.what());
+          }
+        }
       }
     }
     if (root.get("error_control")) {
@@ -379,32 +382,44 @@ double max_variants_for_this_machine() {
   return std::floor(0.25 * bytes / kBytesPerVariant);
 }
 
+std::array<std::vector<std::string>, kGridAxisCount> VariantSpec::default_grid() {
+  std::array<std::vector<std::string>, kGridAxisCount> g;
+  for (const GridAxis& axis : kGridAxes) g[static_cast<std::size_t>(axis.id)] = {axis.default_value};
+  return g;
+}
+
 std::vector<Variant> expand(const VariantSpec& spec) {
   std::vector<Variant> out;
   const long samples = spec.samples > 0 ? spec.samples : 0;
-  for (const std::string& c : spec.cases)
-    for (const std::string& i : spec.integrators)
-      for (double h : spec.steps_s)
-        for (const std::string& a : spec.atmospheres)
-          for (const std::string& g : spec.gravity_directions)
-            for (const std::string& k : spec.constants)
-              for (int lag : spec.recording_lag_frames)
-                for (long smp = samples > 0 ? 0 : -1; smp < std::max(samples, 0L); ++smp) {
-                  Variant v;
-                  v.index = out.size();
-                  v.case_id = c;
-                  v.integrator = i;
-                  v.step_s = h;
-                  v.atmosphere = a;
-                  v.gravity_direction = g;
-                  v.constants = k;
-                  v.recording_lag_frames = lag;
-                  v.sample = smp;
-                  v.deltas.assign(spec.dispersions.size(), 0.0);
-                  if (smp >= 0)
-                    for (std::size_t j = 0; j < spec.dispersions.size(); ++j) v.deltas[j] = draw_delta(spec, j, smp);
-                  out.push_back(std::move(v));
-                }
+  for (const auto& values : spec.grid)
+    if (values.empty()) return out;
+  for (const std::string& c : spec.cases) {
+    // An odometer over the axes: the last axis turns fastest.
+    std::array<std::size_t, kGridAxisCount> at{};
+    for (bool more = true; more;) {
+      GridPoint point;
+      for (std::size_t k = 0; k < kGridAxisCount; ++k) point.values[k] = spec.grid[k][at[k]];
+      for (long smp = samples > 0 ? 0 : -1; smp < std::max(samples, 0L); ++smp) {
+        Variant v;
+        v.index = out.size();
+        v.case_id = c;
+        v.grid = point;
+        v.sample = smp;
+        v.deltas.assign(spec.dispersions.size(), 0.0);
+        if (smp >= 0)
+          for (std::size_t j = 0; j < spec.dispersions.size(); ++j) v.deltas[j] = draw_delta(spec, j, smp);
+        out.push_back(std::move(v));
+      }
+      more = false;
+      for (std::size_t k = kGridAxisCount; k-- > 0;) {
+        if (++at[k] < spec.grid[k].size()) {
+          more = true;
+          break;
+        }
+        at[k] = 0;
+      }
+    }
+  }
   return out;
 }
 
@@ -438,15 +453,9 @@ std::pair<Scenario, RunSettings> materialize(const VariantSpec& spec, const Vari
       edits.push_back({spec.dispersions[j].parameter, v.deltas[j]});
   Scenario s = edits.empty() ? nominal : reference::load_scenario_with(nominal, edits);
   RunSettings rs;
-  rs.integrator = integrator_from_name(v.integrator);
-  rs.step_s = v.step_s;
-  rs.step_from_scenario = v.step_s == 0.0;
   rs.error_control = spec.error_control;
   rs.stop_outside_tables = spec.stop_outside_tables;
-  rs.atmosphere = parse_atmosphere_form(v.atmosphere);
-  rs.gravity_direction = parse_gravity_direction(v.gravity_direction);
-  rs.recording_lag_steps = v.recording_lag_frames;
-  apply_constants_set(s, parse_constants_set(v.constants));
+  apply_grid_point(v.grid, s, rs);
   // Model constants: overrides of the model's value (or of the case file's own override).
   for (std::size_t j = 0; j < spec.dispersions.size(); ++j) {
     const auto c = model_constant_of(spec.dispersions[j].parameter);

@@ -12,6 +12,8 @@
 #include <vector>
 
 #include "core/scenario/simulation.hpp"
+#include "sweeps/grid_axes.hpp"
+#include "sweeps/variant.hpp"
 
 namespace sixdof::reference {
 class Catalog;
@@ -49,12 +51,12 @@ struct VariantSpec {
   std::string name;
   std::string source_text;                 // the spec as given (stored with the results)
   std::vector<std::string> cases;          // case ids, expanded from "all"
-  std::vector<std::string> integrators{"rk4"};
-  std::vector<double> steps_s{0.0};        // 0: each case's own step
-  std::vector<std::string> atmospheres{"equations"};
-  std::vector<std::string> gravity_directions{"full"};
-  std::vector<std::string> constants{"si"};
-  std::vector<int> recording_lag_frames{0};
+  // The grid: the values of each axis of kGridAxes (grid_axes.hpp), as text;
+  // an axis the spec does not name holds its default alone.
+  std::array<std::vector<std::string>, kGridAxisCount> grid = default_grid();
+  std::vector<std::string>& values(GridAxisId id) { return grid[static_cast<std::size_t>(id)]; }
+  const std::vector<std::string>& values(GridAxisId id) const { return grid[static_cast<std::size_t>(id)]; }
+  static std::array<std::vector<std::string>, kGridAxisCount> default_grid();
   ErrorControl error_control;
   // Top-level `stop_outside_tables = true`: RunSettings::stop_outside_tables for every variant.
   bool stop_outside_tables = false;
@@ -93,21 +95,8 @@ std::size_t record_stride(const VariantSpec& spec, const Scenario& s);
 // How many variants validate() accepts: a quarter of this machine's memory.
 double max_variants_for_this_machine();
 
-struct Variant {
-  std::size_t index = 0;
-  std::string case_id;
-  std::string integrator;
-  double step_s = 0.0;
-  std::string atmosphere;
-  std::string gravity_direction;
-  std::string constants;
-  int recording_lag_frames = 0;
-  long sample = -1;              // -1: not a Monte-Carlo sample
-  std::vector<double> deltas;    // one per spec dispersion (0 when sample < 0)
-};
-
-// Order: case, integrator, step, atmosphere, gravity direction, constants,
-// lag, sample (last varies fastest). Deterministic.
+// Order: case, then the grid axes in kGridAxes' order, then the sample (the
+// last varies fastest). Deterministic.
 std::vector<Variant> expand(const VariantSpec& spec);
 
 // The perturbation of dispersion j for a sample: a pure function of

@@ -147,8 +147,8 @@ TEST(VariantSpec, ExpansionOrderIsTheCartesianGrid) {
   const auto v = sweeps::expand(sweeps::read_variant_spec(f, catalog(), SIXDOF_TEST_DATA_DIR));
   ASSERT_EQ(v.size(), 8u);
   EXPECT_EQ(v[0].case_id, "atmos-01");
-  EXPECT_EQ(v[1].step_s, 0.01);
-  EXPECT_EQ(v[2].integrator, "rk4");
+  EXPECT_EQ(v[1].grid[sweeps::GridAxisId::Step], "0.01");
+  EXPECT_EQ(v[2].grid[sweeps::GridAxisId::Integrator], "rk4");
   EXPECT_EQ(v[4].case_id, "atmos-09");
   fs::remove_all(d);
 }
@@ -244,7 +244,7 @@ TEST(Batch, AFailingVariantIsStoredAndTheOthersGoOn) {
   EXPECT_EQ(r.failed, 2u);
   const auto vs = batch::read_variants(d / "s.h5");
   for (const auto& v : vs) {
-    if (v.row.atmosphere == "equations") {
+    if (v.row.grid[sweeps::GridAxisId::Atmosphere] == "equations") {
       EXPECT_EQ(v.status, batch::VariantStatus::Ok);
     } else {
       EXPECT_EQ(v.status, batch::VariantStatus::Failed);

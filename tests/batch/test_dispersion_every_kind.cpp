@@ -98,11 +98,7 @@ Scenario spanned(Scenario s, const KindCase& kc) {
 RunResult run_with(const Scenario& nominal, const sweeps::VariantSpec& spec, double delta, const KindCase& kc) {
   sweeps::Variant v;
   v.case_id = nominal.id;
-  v.integrator = "rk4";
-  v.step_s = kc.step_s;
-  v.atmosphere = "equations";
-  v.gravity_direction = "full";
-  v.constants = "si";
+  v.grid[sweeps::GridAxisId::Step] = sweeps::grid_number_text(kc.step_s);
   v.sample = 0;
   v.deltas = {delta};
   const auto [s, rs] = sweeps::materialize(spec, v, nominal, SIXDOF_TEST_DATA_DIR);
@@ -401,46 +397,78 @@ INSTANTIATE_TEST_SUITE_P(Dispersion, DirectEdit, ::testing::ValuesIn(kDirectCase
 // (flight_kind.cpp), and then changes nothing: the table is checked in both
 // directions. A grid value on an axis a case does not honour is refused.
 
-// The run settings (and, for the constants, the scenario) with a non-default value on `axis`.
-void set_non_default(RunAxis axis, RunSettings& rs, Scenario& s) {
-  switch (axis) {
-    case RunAxis::Integrator: rs.integrator = IntegratorKind::Rk2Heun; return;
-    case RunAxis::Atmosphere: rs.atmosphere = sweeps::parse_atmosphere_form("table-1000m"); return;
-    case RunAxis::UpperAtmosphere: rs.atmosphere = sweeps::parse_atmosphere_form("equations+vacuum-above-86km"); return;
-    case RunAxis::GravityDirection: rs.gravity_direction = GravityDirection::GeocentricRadial; return;
-    case RunAxis::Constants: sweeps::apply_constants_set(s, sweeps::ConstantsSet::Spreadsheet); return;
-    case RunAxis::RecordingLag: rs.recording_lag_steps = 1; return;
-    case RunAxis::TrimDefinition: rs.trim_definition = TrimDefinition::ZeroInertialRate; return;
-    case RunAxis::ControlLaw: rs.control_law_continuous = true; return;
-    case RunAxis::InertiaRateTerm: rs.rocket.inertia_rate = InertiaRateTerm::Full; return;
+// A value other than the default for each axis of the table (a new axis
+// without one is a compile warning here and fails the test below).
+std::string non_default_value(const sweeps::GridAxis& axis, const KindCase& kc) {
+  using sweeps::GridAxisId;
+  switch (axis.id) {
+    case GridAxisId::Integrator: return "rk2";
+    case GridAxisId::Step: return sweeps::grid_number_text(kc.step_s / 2.0);
+    case GridAxisId::Atmosphere: return "table-1000m";
+    case GridAxisId::GravityDirection: return "geocentric";
+    case GridAxisId::Constants: return "spreadsheet";
+    case GridAxisId::RecordingLag: return "1";
+    case GridAxisId::UpperAtmosphere: return "vacuum";
+    case GridAxisId::TrimDefinition: return "zero-inertial-rate";
+    case GridAxisId::ControlLaw: return "continuous";
+    case GridAxisId::InertiaRateTerm: return "full";
   }
+  return "";
 }
 
-constexpr RunAxis kAxes[] = {RunAxis::Integrator,       RunAxis::Atmosphere,     RunAxis::UpperAtmosphere,
-                             RunAxis::GravityDirection, RunAxis::Constants,      RunAxis::RecordingLag,
-                             RunAxis::TrimDefinition,   RunAxis::ControlLaw,     RunAxis::InertiaRateTerm};
-
-TEST_P(EveryKind, EveryAxisChangesTheRunExactlyWhenTheKindHonoursIt) {
+// Every axis of the table, given in a spec with one non-default value: a
+// kind that honours the axis accepts it and its run changes; a kind that
+// does not is refused before anything runs, naming the axis and the case,
+// and (applied anyway, past the spec) the value would indeed change nothing:
+// the table is checked in both directions.
+TEST_P(EveryKind, EveryGridAxisChangesTheRunOrIsRefused) {
   const KindCase& kc = GetParam();
   const Scenario& nominal = catalog().find(kc.id);
-  const RunSettings rs = settings_of(kc);
-  const RunResult r0 = run_scenario(spanned(nominal, kc), rs, SIXDOF_TEST_DATA_DIR);
+  sweeps::VariantSpec base;
+  base.cases = {kc.id};
+  base.values(sweeps::GridAxisId::Step) = {sweeps::grid_number_text(kc.step_s)};
+  const sweeps::Variant base_variant = sweeps::expand(base).at(0);
+  const auto [s0, rs0] = sweeps::materialize(base, base_variant, nominal, SIXDOF_TEST_DATA_DIR);
+  const RunResult r0 = run_scenario(spanned(s0, kc), rs0, SIXDOF_TEST_DATA_DIR);
   ASSERT_TRUE(r0.ok) << r0.status;
-  for (RunAxis axis : kAxes) {
-    RunSettings changed = rs;
-    Scenario s = spanned(nominal, kc);
-    set_non_default(axis, changed, s);
-    const RunResult r1 = run_scenario(s, changed, SIXDOF_TEST_DATA_DIR);
-    ASSERT_TRUE(r1.ok) << run_axis_name(axis) << ": " << r1.status;
+  for (const sweeps::GridAxis& axis : sweeps::kGridAxes) {
+    const std::string value = non_default_value(axis, kc);
+    ASSERT_FALSE(value.empty()) << axis.key << " has no test value";
+    ASSERT_NE(value, axis.default_value) << axis.key;
+    sweeps::VariantSpec spec = base;
+    spec.values(axis.id) = {value};
+    const std::vector<RunAxis> moved_axes = sweeps::departs_on(axis, value);
+    ASSERT_FALSE(moved_axes.empty()) << axis.key << " = " << value << " departs on no run axis";
+    const bool honoured = std::all_of(moved_axes.begin(), moved_axes.end(),
+                                      [&](RunAxis r) { return honours(nominal.kind, r); });
+    std::string refusal;
+    try {
+      sweeps::validate(spec, catalog(), SIXDOF_TEST_DATA_DIR);
+    } catch (const sweeps::SpecError& e) {
+      refusal = e.what();
+    }
+    if (honoured) {
+      EXPECT_EQ(refusal, "") << kc.id << " honours " << axis.key;
+    } else {
+      EXPECT_NE(refusal.find(std::string("grid.") + axis.key), std::string::npos)
+          << kc.id << " " << axis.key << ": " << refusal;
+      EXPECT_NE(refusal.find(kc.id), std::string::npos) << refusal;
+    }
+    // Past the spec: the variant as the batch would run it.
+    sweeps::Variant v = base_variant;
+    v.grid[axis.id] = value;
+    const auto [s1, rs1] = sweeps::materialize(spec, v, nominal, SIXDOF_TEST_DATA_DIR);
+    const RunResult r1 = run_scenario(spanned(s1, kc), rs1, SIXDOF_TEST_DATA_DIR);
+    ASSERT_TRUE(r1.ok) << axis.key << ": " << r1.status;
     const std::vector<double> d = relative_response(r1.history, r0.history);
     const double moved = *std::max_element(d.begin(), d.end());
-    const bool equatorial = axis == RunAxis::GravityDirection && nominal.initial.position.lat_rad == 0.0;
+    const bool equatorial = axis.id == sweeps::GridAxisId::GravityDirection && nominal.initial.position.lat_rad == 0.0;
     if (equatorial) {  // on the equator (cases 7, 8, 17) the J2 vector is radial: both directions are one
       EXPECT_LT(moved, 1e-13) << kc.id;
-    } else if (honours(nominal.kind, axis)) {
-      EXPECT_GT(moved, 1e-12) << kc.id << " honours " << run_axis_name(axis) << " but it changes nothing";
+    } else if (honoured) {
+      EXPECT_GT(moved, 1e-12) << kc.id << " honours " << axis.key << " but " << value << " changes nothing";
     } else {
-      EXPECT_EQ(moved, 0.0) << kc.id << " does not honour " << run_axis_name(axis) << " but it changes the run";
+      EXPECT_EQ(moved, 0.0) << kc.id << " does not honour " << axis.key << " but " << value << " changes the run";
     }
   }
 }
@@ -448,7 +476,7 @@ TEST_P(EveryKind, EveryAxisChangesTheRunExactlyWhenTheKindHonoursIt) {
 TEST(DispersionEveryKind, GridValueOnAnAxisTheCaseDoesNotHonourIsRefused) {
   sweeps::VariantSpec spec;
   spec.cases = {"orbit-07C"};
-  spec.atmospheres = {"equations", "table-1000m"};
+  spec.values(sweeps::GridAxisId::Atmosphere) = {"equations", "table-1000m"};
   try {
     sweeps::validate(spec, catalog(), SIXDOF_TEST_DATA_DIR);
     ADD_FAILURE() << "an atmosphere table accepted for an orbital case";
@@ -457,13 +485,13 @@ TEST(DispersionEveryKind, GridValueOnAnAxisTheCaseDoesNotHonourIsRefused) {
     EXPECT_NE(std::string(e.what()).find("orbit-07C"), std::string::npos) << e.what();
   }
   spec.cases = {"atmos-09"};
-  spec.atmospheres = {"equations+vacuum-above-86km"};
+  spec.values(sweeps::GridAxisId::Atmosphere) = {"equations+vacuum-above-86km"};
   EXPECT_THROW(sweeps::validate(spec, catalog(), SIXDOF_TEST_DATA_DIR), sweeps::SpecError);
   spec.cases = {"atmos-17"};
   EXPECT_NO_THROW(sweeps::validate(spec, catalog(), SIXDOF_TEST_DATA_DIR));
   spec.cases = {"orbit-07C"};
-  spec.atmospheres = {"equations"};
-  spec.constants = {"spreadsheet"};
+  spec.values(sweeps::GridAxisId::Atmosphere) = {"equations"};
+  spec.values(sweeps::GridAxisId::Constants) = {"spreadsheet"};
   EXPECT_THROW(sweeps::validate(spec, catalog(), SIXDOF_TEST_DATA_DIR), sweeps::SpecError);
 }
 

@@ -106,7 +106,12 @@ batch::BatchOptions single_process() {
 TEST(Shards, AbsorbCopiesFinishedVariantsPendingInTheStore) {
   const fs::path d = temp_dir("absorb");
   batch::StoreHeader h{"v", "r", "test", "spec text", 1, {}, ""};
-  std::vector<batch::VariantRow> rows(4, batch::VariantRow{"case-a", "rk4", 0.1, "equations", "full", "si", 0, -1, {}, {}});
+  std::vector<batch::VariantRow> rows(4);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    rows[i].index = i;
+    rows[i].case_id = "case-a";
+    rows[i].grid[sweeps::GridAxisId::Step] = "0.1";
+  }
   // 2^17 record times: one variant per chunk (batch::rows_per_chunk), so
   // that the store and the shard each hold some of the chunks.
   const std::size_t T = 131072;

@@ -56,7 +56,9 @@ TEST(CliConventions, UnknownOptionIsExitTwoNamingTheCommandAndTheNearestOption) 
 
 TEST(CliConventions, MissingOrMalformedOptionValuesAreExitTwo) {
   expect_usage_error("run atmos-01", "run: --out is required");
-  expect_usage_error("run atmos-01 --step abc -o /tmp/x", "run: Could not convert: --step = abc");
+  expect_usage_error("run atmos-01 --step abc -o /tmp/x", "run: --step: step 'abc' is not a finite number");
+  expect_usage_error("run atmos-01 --trim-definition level -o /tmp/x", "run: --trim-definition: trim definition 'level'");
+  expect_usage_error("sweep --case atmos-11 --control-laws step,often -o /tmp/x.h5", "sweep: --control-laws: control law 'often'");
   expect_usage_error("check -o /tmp/x", "check: give case ids or --all");
   expect_usage_error("check atmos-01 --all -o /tmp/x", "check: give case ids or --all");
 }

@@ -45,8 +45,16 @@ Template make_template(Stage stage) {
   const fs::path file = fuzz::scratch("template-" + std::to_string(static_cast<int>(stage)) + ".h5");
   batch::StoreHeader h{"0", "fuzz", "fuzz", kSpec, 1, {"aero.CD"}, ""};
   std::vector<batch::VariantRow> rows;
-  for (int i = 0; i < 5; ++i)
-    rows.push_back({i < 3 ? "c1" : "c2", "rk4", 0.01, "equations", "full", "si", 0, i, {0.1 * i}, {1.0}});
+  for (int i = 0; i < 5; ++i) {
+    batch::VariantRow r;
+    r.index = static_cast<std::size_t>(i);
+    r.case_id = i < 3 ? "c1" : "c2";
+    r.grid[sweeps::GridAxisId::Step] = "0.01";
+    r.sample = i;
+    r.deltas = {0.1 * i};
+    r.nominals = {1.0};
+    rows.push_back(std::move(r));
+  }
   std::vector<batch::CaseLayout> cases{{"c1", {"altitudeMsl_ft", "mach"}, {"ft", "nd"}, {0.0, 1.0, 2.0}},
                                        {"c2", {"altitudeMsl_ft"}, {"ft"}, {0.0, 0.5}}};
   {

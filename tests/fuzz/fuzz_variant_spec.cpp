@@ -15,9 +15,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   fuzz::expect_typed<sweeps::SpecError>([&] {
     const sweeps::VariantSpec spec = sweeps::read_variant_spec(file, catalog, SIXDOF_FUZZ_DATA_DIR);
     // A valid spec may be legitimately large; only small ones are expanded.
-    const double grid = static_cast<double>(spec.cases.size() * spec.integrators.size() * spec.steps_s.size() *
-                                            spec.atmospheres.size() * spec.gravity_directions.size() *
-                                            spec.constants.size() * spec.recording_lag_frames.size());
+    double grid = static_cast<double>(spec.cases.size());
+    for (const auto& values : spec.grid) grid *= static_cast<double>(values.size());
     if (grid * static_cast<double>(std::max(spec.samples, 1L)) > 1000.0) return;
     const std::vector<sweeps::Variant> variants = sweeps::expand(spec);
     for (std::size_t j = 0; j < spec.dispersions.size(); ++j)

@@ -152,8 +152,8 @@ Lanes dispersed(const std::string& id, const std::string& integrator, double ste
   sweeps::VariantSpec spec;
   spec.name = "lanes-test";
   spec.cases = {id};
-  spec.integrators = {integrator};
-  spec.steps_s = {step_s};
+  spec.values(sweeps::GridAxisId::Integrator) = {integrator};
+  spec.values(sweeps::GridAxisId::Step) = {sweeps::grid_number_text(step_s)};
   spec.samples = w;
   spec.seed = 2026;
   const bool brick = catalog().find(id).aero_model.find("brick") != std::string::npos;
@@ -406,7 +406,7 @@ TEST(LanePack, EligibilityKeepsAdaptiveLagAndOtherFlightsScalar) {
 TEST(LanePacks, PlanCoversEveryVariantOncePackingOnlyCompatibleOnes) {
   sweeps::VariantSpec spec;
   spec.cases = {"atmos-09", "atmos-11"};
-  spec.integrators = {"rk4", "dp54"};
+  spec.values(sweeps::GridAxisId::Integrator) = {"rk4", "dp54"};
   spec.samples = 10;
   spec.seed = 1;
   const std::vector<sweeps::Variant> variants = sweeps::expand(spec);
@@ -422,7 +422,7 @@ TEST(LanePacks, PlanCoversEveryVariantOncePackingOnlyCompatibleOnes) {
     ASSERT_EQ(u.size(), 4u);
     for (std::size_t i : u) {
       EXPECT_EQ(variants[i].case_id, "atmos-09");
-      EXPECT_EQ(variants[i].integrator, "rk4");
+      EXPECT_EQ(variants[i].grid[sweeps::GridAxisId::Integrator], "rk4");
     }
   }
   EXPECT_EQ(seen, std::vector<int>(variants.size(), 1));

@@ -51,7 +51,7 @@ TEST(ReliabilityNumerical, FaultyVariantsAreStoppedNamedAndTheBatchGoesOn) {
   ASSERT_EQ(vs.size(), 6u);
   for (std::size_t i = 0; i < vs.size(); ++i) {
     const batch::StoredVariant& v = vs[i];
-    SCOPED_TRACE(v.row.case_id + " " + v.row.integrator + ": " + v.message);
+    SCOPED_TRACE(v.row.case_id + " " + v.row.grid[sweeps::GridAxisId::Integrator] + ": " + v.message);
     if (v.row.case_id == "atmos-09") {
       EXPECT_EQ(v.status, batch::VariantStatus::Ok);
       continue;
@@ -70,7 +70,7 @@ TEST(ReliabilityNumerical, FaultyVariantsAreStoppedNamedAndTheBatchGoesOn) {
     if (v.row.case_id == "fault-table") {
       EXPECT_NE(v.message.find("fault_table_aero.dml: table input mach = "), std::string::npos);
       EXPECT_NE(v.message.find("outside its breakpoints [1.25, 2]"), std::string::npos);
-    } else if (v.row.integrator == "rk4") {
+    } else if (v.row.grid[sweeps::GridAxisId::Integrator] == "rk4") {
       // The fixed step names the component at the step that overflowed.
       EXPECT_TRUE(std::regex_search(v.message, std::regex("state component v_EB_I\\.[xyz] became (NaN|[+-]Inf)")));
     } else {

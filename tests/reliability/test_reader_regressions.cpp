@@ -28,8 +28,13 @@ using sixdof::test::catalog;
 fs::path tiny_store(const fs::path& dir) {
   const fs::path f = dir / "tiny.h5";
   batch::StoreHeader h{"0", "test", "tiny", "cases = [\"c\"]\n", 1, {}, ""};
-  std::vector<batch::VariantRow> rows{{"c", "rk4", 0.01, "equations", "full", "si", 0, -1, {}, {}},
-                                      {"c", "euler", 0.01, "equations", "full", "si", 0, -1, {}, {}}};
+  std::vector<batch::VariantRow> rows(2);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    rows[i].index = i;
+    rows[i].case_id = "c";
+    rows[i].grid[sweeps::GridAxisId::Step] = "0.01";
+  }
+  rows[1].grid[sweeps::GridAxisId::Integrator] = "euler";
   std::vector<batch::CaseLayout> cases{{"c", {"altitudeMsl_ft"}, {"ft"}, {0.0, 1.0}}};
   batch::BatchStore s = batch::BatchStore::create(f, h, rows, cases);
   TimeHistory th;
@@ -123,7 +128,7 @@ TEST(ReaderRegressions, SpecValuesThatDoNotConvertAreRefused) {
   const char* specs[][2] = {
       {"cases = [\"atmos-01\"]\nmonte_carlo = 5\n", "'monte_carlo' must be a table"},
       {"cases = [\"atmos-01\"]\nerror_control = []\n", "'error_control' must be a table"},
-      {"cases = [\"atmos-01\"]\n[grid]\nrecording_lag_frames = [1e300]\n", "whole numbers in 0..1000000"},
+      {"cases = [\"atmos-01\"]\n[grid]\nrecording_lag_frames = [1e300]\n", "whole number of integration frames, 0..1000000"},
       {"cases = [\"atmos-01\"]\n[monte_carlo]\nsamples = -1e300\nseed = 1\n", "monte_carlo.samples must be a whole number"},
       {"cases = [\"atmos-01\"]\n[monte_carlo]\nsamples = 1\nseed = 1e300\n", "monte_carlo.seed must be a whole number"},
       {"cases = [\"atmos-01\"]\n[monte_carlo]\nsamples = 0.5\nseed = 1\n", "monte_carlo.samples must be a whole number"},

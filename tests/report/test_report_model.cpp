@@ -190,11 +190,11 @@ Sweep make_sweep() {
     for (std::size_t k = 0; k < 2; ++k) {
       batch::StoredVariant v;
       v.row.case_id = "atmos-09";
-      v.row.integrator = integrators[i];
-      v.row.step_s = k == 0 ? 0.1 : 0.01;
-      v.row.atmosphere = "us1976";
-      v.row.gravity_direction = "geodetic";
-      v.row.constants = "wgs84";
+      v.row.grid[sweeps::GridAxisId::Integrator] = integrators[i];
+      v.row.grid[sweeps::GridAxisId::Step] = k == 0 ? "0.1" : "0.01";
+      v.row.grid[sweeps::GridAxisId::Atmosphere] = "us1976";
+      v.row.grid[sweeps::GridAxisId::GravityDirection] = "geodetic";
+      v.row.grid[sweeps::GridAxisId::Constants] = "wgs84";
       v.status = batch::VariantStatus::Ok;
       const std::size_t index = s.variants.size();
       s.variants.push_back(v);
@@ -235,7 +235,7 @@ TEST(ReportModel, SweepShowsDeviationsFromTheBaselineWithSettingsOnce) {
   }
   // The fixed settings once, the varied ones named.
   EXPECT_NE(text.find("Varied: integrator, step [s]. Fixed for every variant: atmosphere us1976, gravity geodetic, "
-                      "constants wgs84, recording lag [frames] 0."),
+                      "constants wgs84; every other axis at its default."),
             std::string::npos)
       << text;
   EXPECT_NE(text.find("Baseline: variant 5 (integrator rk4, step [s] 0.01)"), std::string::npos) << text;

@@ -46,6 +46,26 @@ RunSettings run_settings(const CommonOptions& opt) {
   return s;
 }
 
+void refuse_unhonoured_options(const CommonOptions& opt, const std::vector<const Scenario*>& scenarios, bool all_cases) {
+  for (const sweeps::GridAxis& axis : sweeps::kGridAxes) {
+    if (!axis.run_option) continue;
+    std::vector<std::string> unused_by;
+    for (const Scenario* s : scenarios) {
+      const std::string why = sweeps::unhonoured(*s, axis, opt.grid[axis.id]);
+      if (why.empty()) continue;
+      if (!all_cases) throw std::invalid_argument(std::string(axis.run_option) + " " + opt.grid[axis.id] + ": " + why);
+      unused_by.push_back(s->id);
+    }
+    if (unused_by.size() == scenarios.size() && !scenarios.empty())
+      throw std::invalid_argument(std::string(axis.run_option) + " " + opt.grid[axis.id] + ": no case uses it");
+    if (!unused_by.empty() && !opt.quiet) {
+      std::cerr << "note: " << axis.run_option << " " << opt.grid[axis.id] << " applies only to the cases that use it, not to";
+      for (const std::string& id : unused_by) std::cerr << " " << id;
+      std::cerr << "\n";
+    }
+  }
+}
+
 namespace {
 
 std::vector<const Scenario*> select(const reference::Catalog& catalog, const std::vector<std::string>& ids) {
@@ -147,9 +167,10 @@ std::vector<reference::CaseChecks> check_orbital_runs(const std::vector<batch::C
 }
 
 int run_and_report(const CommonOptions& opt, const std::vector<const Scenario*>& scenarios,
-                   const std::optional<fs::path>& out, bool compare, bool require_inside) {
+                   const std::optional<fs::path>& out, bool compare, bool require_inside, bool all_cases) {
   const fs::path data_dir = reference::resolve_data_dir(opt.data_dir, SIXDOF_DEFAULT_DATA_DIR);
   const RunSettings settings = run_settings(opt);
+  refuse_unhonoured_options(opt, scenarios, all_cases);
   if (out) make_out_dir(*out);
   const auto t0 = std::chrono::steady_clock::now();
   std::optional<std::vector<batch::CaseRun>> shared_runs;
@@ -338,19 +359,20 @@ int cmd_trim(const CommonOptions& opt, const std::string& id, bool only_selected
 int cmd_run(const CommonOptions& opt, const std::vector<std::string>& ids, const std::string& out_dir,
             const std::optional<std::string>& ic_file) {
   const reference::Catalog catalog = load_catalog(opt);
-  if (!ic_file) return run_and_report(opt, select(catalog, ids), fs::path(out_dir), false, false);
+  if (!ic_file) return run_and_report(opt, select(catalog, ids), fs::path(out_dir), false, false, false);
   // Start from the exact state of an initial-conditions file (sixdof ic).
   if (ids.size() != 1) throw std::invalid_argument("--ic applies to one case; " + std::to_string(ids.size()) + " given");
   Scenario s = *select(catalog, ids).front();
   s.given_initial = reference::read_initial_state_file(*ic_file, s);
-  return run_and_report(opt, {&s}, fs::path(out_dir), false, false);
+  return run_and_report(opt, {&s}, fs::path(out_dir), false, false, false);
 }
 
 int cmd_check(const CommonOptions& opt, const std::vector<std::string>& ids, bool all, const std::string& out_dir,
               bool require_inside) {
   if (all == !ids.empty()) throw UsageError("check: give case ids or --all (not both)");
   const reference::Catalog catalog = load_catalog(opt);
-  return run_and_report(opt, all ? catalog.runnable() : select(catalog, ids), fs::path(out_dir), true, require_inside);
+  return run_and_report(opt, all ? catalog.runnable() : select(catalog, ids), fs::path(out_dir), true, require_inside,
+                        all);
 }
 
 int cmd_compare(const CommonOptions& opt, std::vector<std::string> ids, bool all,
@@ -365,7 +387,7 @@ int cmd_compare(const CommonOptions& opt, std::vector<std::string> ids, bool all
   }
   if (!results_dir) {
     return run_and_report(opt, all ? scenarios : select(catalog, ids),
-                          out_dir ? std::optional<fs::path>(*out_dir) : std::nullopt, true, false);
+                          out_dir ? std::optional<fs::path>(*out_dir) : std::nullopt, true, false, all);
   }
   // Another tool's NESC-format results as it writes them (reference/tool_results.hpp):
   // found by case naming, converted into the family's units, unusable columns listed.

@@ -43,6 +43,11 @@ int cmd_daveml_check(const std::string& file, bool quiet);
 int cmd_trim(const CommonOptions& opt, const std::string& id, bool only_selected_definition);
 // The implementation choices of --integrator, --step, --atmosphere, ... (core/scenario/simulation.hpp).
 RunSettings run_settings(const CommonOptions& opt);
+// A run option that changes nothing for a case named on the command line is
+// refused (std::invalid_argument naming the option, the case and why), as a
+// spec's grid value is. With all_cases (--all) it applies to the cases that
+// use it, and a note names the others.
+void refuse_unhonoured_options(const CommonOptions& opt, const std::vector<const Scenario*>& scenarios, bool all_cases);
 
 // ic_file: start the one case from the [initial_state] of this file (sixdof ic).
 int cmd_run(const CommonOptions& opt, const std::vector<std::string>& ids, const std::string& out_dir,

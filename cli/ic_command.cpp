@@ -25,6 +25,7 @@ int cmd_ic(const CommonOptions& opt, const IcCommandOptions& ic) {
 
   Scenario scenario = nominal;
   RunSettings settings = run_settings(opt);
+  refuse_unhonoured_options(opt, {&nominal}, false);
   if (ic.spec_file) {
     // The variant exactly as a batch of this spec runs it (same draws).
     const sweeps::VariantSpec spec = sweeps::read_variant_spec(*ic.spec_file, catalog, data_dir);

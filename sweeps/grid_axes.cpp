@@ -168,6 +168,14 @@ std::vector<RunAxis> departs_on(const GridAxis& axis, const std::string& value) 
   return {axis.moves};
 }
 
+std::string unhonoured(const Scenario& s, const GridAxis& axis, const std::string& value) {
+  for (RunAxis r : departs_on(axis, value))
+    if (!honours(s.kind, r))
+      return "the " + std::string(kind_name(s.kind)) + " flight of case " + s.id + " does not use its " +
+             std::string(run_axis_name(r)) + " (no value but the default applies to it)";
+  return "";
+}
+
 void apply_grid_point(const GridPoint& point, Scenario& scenario, RunSettings& settings) {
   for (const GridAxis& a : kGridAxes) {
     a.check(point[a.id]);

@@ -82,6 +82,10 @@ struct GridPoint {
 // The run axes a value of `axis` departs from the defaults on.
 std::vector<RunAxis> departs_on(const GridAxis& axis, const std::string& value);
 
+// "" when the case's kind honours every run axis `value` moves; else why
+// not ("the coefficient-body flight of case atmos-09 does not use its trim_definition").
+std::string unhonoured(const Scenario& scenario, const GridAxis& axis, const std::string& value);
+
 // Checks every value (std::invalid_argument naming the first bad one) and
 // applies them in the table's order.
 void apply_grid_point(const GridPoint& point, Scenario& scenario, RunSettings& settings);

@@ -108,6 +108,8 @@ std::string describe(const RunSettings& s) {
   o << ", " << s.atmosphere.description() << ", gravity " << gravity_direction_name(s.gravity_direction);
   if (s.control_law_continuous) o << ", control law continuous";
   else if (s.control_frame_s > 0.0) o << ", control frame " << s.control_frame_s << " s";
+  if (s.trim_definition != RunSettings{}.trim_definition) o << ", trim " << trim_definition_name(s.trim_definition);
+  if (s.recording_lag_steps != 0) o << ", recording lag " << s.recording_lag_steps << " frames";
   if (s.rocket.inertia_rate != InertiaRateTerm::Omitted)
     o << ", inertia-rate term " << inertia_rate_term_name(s.rocket.inertia_rate);
   return o.str();

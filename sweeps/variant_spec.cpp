@@ -124,11 +124,8 @@ std::string scenario_number_refusal(const Scenario& s, const std::string& name) 
 
 // A grid value other than the default on an axis the case's kind does not honour.
 void check_axis(const Scenario& s, const GridAxis& axis, const std::string& value) {
-  for (RunAxis r : departs_on(axis, value))
-    if (!honours(s.kind, r))
-      throw SpecError("grid." + std::string(axis.key) + " = \"" + value + "\": the " + std::string(kind_name(s.kind)) +
-                      " flight of case " + s.id + " does not use its " + std::string(run_axis_name(r)) +
-                      " (no value but the default applies to it)");
+  if (const std::string why = unhonoured(s, axis, value); !why.empty())
+    throw SpecError("grid." + std::string(axis.key) + " = \"" + value + "\": " + why);
 }
 
 }  // namespace

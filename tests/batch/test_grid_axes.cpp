@@ -112,6 +112,13 @@ TEST(GridAxes, CommandLineOffersEveryAxisAndRefusesOneTheKindDoesNotUse) {
   EXPECT_NE(refused.output.find("grid.trim_definition"), std::string::npos) << refused.output;
   EXPECT_NE(refused.output.find("atmos-09"), std::string::npos) << refused.output;
   EXPECT_FALSE(fs::exists(dir / "s.h5"));
+  // The run options likewise, before anything runs.
+  const test::Outcome run_refused =
+      test::run_cli("run atmos-09 --control-law continuous -o " + (dir / "run").string());
+  EXPECT_EQ(run_refused.exit_code, 2) << run_refused.output;
+  EXPECT_NE(run_refused.output.find("--control-law continuous: the "), std::string::npos) << run_refused.output;
+  EXPECT_NE(run_refused.output.find("atmos-09"), std::string::npos) << run_refused.output;
+  EXPECT_FALSE(fs::exists(dir / "run" / "atmos-09.csv"));
   // Two rocket variants that differ only by the new axis: two columns in the
   // summary, and the run moves.
   const test::Outcome ran =

@@ -56,6 +56,21 @@ Choice atmosphere_choice(const std::string& form, const std::string& words) {
           }};
 }
 
+// A value of a grid axis as a candidate, applied through the axis table
+// (grid_axes.hpp), offered only where the case's kind honours it; its key is
+// the option that reproduces it.
+void add_axis_choice(std::vector<Choice>& c, const Scenario& scenario, const char* factor, GridAxisId id,
+                     const std::string& value, const std::string& words) {
+  const GridAxis& axis = grid_axis(id);
+  if (!unhonoured(scenario, axis, value).empty()) return;
+  const std::string key = axis.run_option ? std::string(axis.run_option) + " " + value
+                                          : std::string("sweep ") + axis.batch_option + " " + value;
+  c.push_back({factor, key, words, [&axis, value](Scenario& sc, RunSettings& s) {
+                 axis.apply(value, sc, s);
+                 return true;
+               }});
+}
+
 }  // namespace
 
 std::vector<Choice> candidate_choices(const Scenario& scenario, const RunSettings& baseline) {
@@ -83,34 +98,16 @@ std::vector<Choice> candidate_choices(const Scenario& scenario, const RunSetting
   // Case 17 (docs/case17.md): what sits above 86 km, on top of any atmosphere
   // choice (applied after it), and the J-dot omega term of Euler's equation.
   // (Copies for the captures: clang 14 cannot capture structured bindings.)
-  if (has(RunAxis::UpperAtmosphere)) {
-    for (const auto& [above_choice, suffix, words] :
-         {std::tuple{Above86km::Vacuum, "+vacuum-above-86km", "no atmosphere above 86 km (vacuum)"},
-          std::tuple{Above86km::Isothermal, "+isothermal-above-86km", "isothermal atmosphere above 86 km"}}) {
-      const Above86km above = above_choice;
-      c.push_back({"upper atmosphere", std::string("--atmosphere <form>") + suffix, words, [above](Scenario&, RunSettings& s) {
-                     s.atmosphere = s.atmosphere.with_above_86km(above);
-                     return true;
-                   }});
-    }
-  }
-  if (has(RunAxis::InertiaRateTerm)) {
-    for (const auto& [k_choice, name, words] :
-         {std::tuple{InertiaRateTerm::Half, "half", "inertia-rate term -1/2 J-dot omega in Euler's equation"},
-          std::tuple{InertiaRateTerm::Full, "full", "inertia-rate term -J-dot omega in Euler's equation"}}) {
-      const InertiaRateTerm k = k_choice;
-      c.push_back({"inertia rate", std::string("--inertia-rate-term ") + name, words, [k](Scenario&, RunSettings& s) {
-                     s.rocket.inertia_rate = k;
-                     return true;
-                   }});
-    }
-  }
-  if (has(RunAxis::GravityDirection) && baseline.gravity_direction == GravityDirection::FullVector &&
-      scenario.gravitation == GravitationModel::J2)
-    c.push_back({"gravity", "--gravity-direction geocentric", "gravity along geocentric radius", [](Scenario&, RunSettings& s) {
-                   s.gravity_direction = GravityDirection::GeocentricRadial;
-                   return true;
-                 }});
+  add_axis_choice(c, scenario, "upper atmosphere", GridAxisId::UpperAtmosphere, "vacuum",
+                  "no atmosphere above 86 km (vacuum)");
+  add_axis_choice(c, scenario, "upper atmosphere", GridAxisId::UpperAtmosphere, "isothermal",
+                  "isothermal atmosphere above 86 km");
+  add_axis_choice(c, scenario, "inertia rate", GridAxisId::InertiaRateTerm, "half",
+                  "inertia-rate term -1/2 J-dot omega in Euler's equation");
+  add_axis_choice(c, scenario, "inertia rate", GridAxisId::InertiaRateTerm, "full",
+                  "inertia-rate term -J-dot omega in Euler's equation");
+  if (baseline.gravity_direction == GravityDirection::FullVector && scenario.gravitation == GravitationModel::J2)
+    add_axis_choice(c, scenario, "gravity", GridAxisId::GravityDirection, "geocentric", "gravity along geocentric radius");
   // The scenario's J2 Earth gravitation: the atmospheric kinds' (the orbital ones have their own field).
   if (has(RunAxis::GravityDirection) && scenario.gravitation == GravitationModel::J2)
     c.push_back({"gravitation", "[environment] gravitation = \"inverse-square\"", "gravitation without J2 (inverse square)",
@@ -118,12 +115,8 @@ std::vector<Choice> candidate_choices(const Scenario& scenario, const RunSetting
                    sc.gravitation = GravitationModel::InverseSquare;
                    return true;
                  }});
-  if (has(RunAxis::Constants))
-    c.push_back({"constants", "sweep --constants spreadsheet", "workbook constants (3.28084 ft/m, Earth rate 0.004178073 deg/s)",
-                 [](Scenario& sc, RunSettings&) {
-                   apply_constants_set(sc, ConstantsSet::Spreadsheet);
-                   return true;
-                 }});
+  add_axis_choice(c, scenario, "constants", GridAxisId::Constants, "spreadsheet",
+                  "workbook constants (3.28084 ft/m, Earth rate 0.004178073 deg/s)");
   // Recording lag, stated in seconds: 1 and 2 steps of the case's step, and
   // 2 frames of a 10 ms tool (0.02 s). Applied after the integrator choice,
   // so it is a whole number of the run's own steps or not combinable.
@@ -176,12 +169,8 @@ std::vector<Choice> candidate_choices(const Scenario& scenario, const RunSetting
     // integration step (the default), evaluated continuously, or sampled
     // every 2 steps (a control frame of twice the step).
     if (!baseline.control_law_continuous)
-      c.push_back({"control law", "--control-law continuous", "control law evaluated continuously (in every stage)",
-                   [](Scenario&, RunSettings& s) {
-                     s.control_law_continuous = true;
-                     s.control_frame_s = 0.0;
-                     return true;
-                   }});
+      add_axis_choice(c, scenario, "control law", GridAxisId::ControlLaw, "continuous",
+                      "control law evaluated continuously (in every stage)");
     const double frame_s = 2.0 * baseline.step_s;
     std::ostringstream words, key;
     words << "control law sampled every " << ms(frame_s);
@@ -196,21 +185,16 @@ std::vector<Choice> candidate_choices(const Scenario& scenario, const RunSetting
                    return true;
                  }});
   }
-  if (has(RunAxis::TrimDefinition)) {
-    for (TrimDefinition d : {TrimDefinition::ZeroInertialRate, TrimDefinition::FollowEarthCurvaturePitch,
-                             TrimDefinition::HoldLocalLevel}) {
+  // (The default definition departs on no axis, so the kind is asked first.)
+  if (has(RunAxis::TrimDefinition))
+    for (TrimDefinition d : kTrimDefinitions) {
       if (d == baseline.trim_definition) continue;
       const std::string words = d == TrimDefinition::ZeroInertialRate ? "trim with zero inertial body rate"
                                 : d == TrimDefinition::FollowEarthCurvaturePitch
                                     ? "trim with pitch rate following the Earth's curvature"
                                     : "trim holding the local-level attitude";
-      c.push_back({"trim", "--trim-definition " + std::string(trim_definition_name(d)), words,
-                   [d](Scenario&, RunSettings& s) {
-                     s.trim_definition = d;
-                     return true;
-                   }});
+      add_axis_choice(c, scenario, "trim", GridAxisId::TrimDefinition, std::string(trim_definition_name(d)), words);
     }
-  }
   return c;
 }
 

@@ -436,7 +436,7 @@ std::string variant_summary_csv(const StoreReader& store, const fs::path& data_d
     std::replace(msg.begin(), msg.end(), ',', ';');
     std::replace(msg.begin(), msg.end(), '\n', ' ');
     out << i << "," << r.case_id;
-    for (const std::string& value : r.grid.values) out << "," << io::csv_field(value);  // "table:0,1000,..." holds commas
+    for (const std::string& value : r.grid.values()) out << "," << io::csv_field(value);  // "table:0,1000,..." holds commas
     out << "," << r.sample;
     for (double dlt : r.deltas) out << "," << dlt;
     out << "," << to_string(variants[i].status) << "," << msg << lines[i] << "\n";

@@ -355,17 +355,17 @@ void write_layout(const Api& api, hid_t fid, const View& v, bool complete) {
     const std::size_t k = static_cast<std::size_t>(axis.id);
     switch (axis.column) {
       case sweeps::GridColumn::Text:
-        strings(axis.key, [k](const VariantRow& r) { return r.grid.values[k]; });
+        strings(axis.key, [k](const VariantRow& r) { return r.grid[k]; });
         break;
       case sweeps::GridColumn::Float64: {
         std::vector<double> x(n);
-        for (std::size_t i = 0; i < n; ++i) x[i] = std::stod(v.rows[i].grid.values[k]);
+        for (std::size_t i = 0; i < n; ++i) x[i] = std::stod(v.rows[i].grid[k]);
         write_numbers(api, vg.get(), axis.key, H5T_NATIVE_DOUBLE, x, *axis.units ? axis.units : nullptr);
         break;
       }
       case sweeps::GridColumn::Int32: {
         std::vector<std::int32_t> x(n);
-        for (std::size_t i = 0; i < n; ++i) x[i] = static_cast<std::int32_t>(std::stol(v.rows[i].grid.values[k]));
+        for (std::size_t i = 0; i < n; ++i) x[i] = static_cast<std::int32_t>(std::stol(v.rows[i].grid[k]));
         write_numbers(api, vg.get(), axis.key, H5T_NATIVE_INT32, x, *axis.units ? axis.units : nullptr);
         break;
       }
@@ -489,7 +489,17 @@ View read_view(const Api& api, hid_t fid) {
     VariantRow r;
     r.index = i;
     r.case_id = cases[i];
-    for (std::size_t k = 0; k < sweeps::kGridAxisCount; ++k) r.grid.values[k] = grid[k][i];
+    // Rows of one grid point share one set of values (GridPoint), as the expanded spec's do.
+    const bool as_before = i > 0 && [&] {
+      for (std::size_t k = 0; k < sweeps::kGridAxisCount; ++k)
+        if (grid[k][i] != grid[k][i - 1]) return false;
+      return true;
+    }();
+    if (as_before) {
+      r.grid = v.rows.back().grid;
+    } else {
+      for (std::size_t k = 0; k < sweeps::kGridAxisCount; ++k) r.grid[k] = grid[k][i];
+    }
     r.sample = sample[i];
     v.rows.push_back(std::move(r));
     for (const auto& d : deltas) v.rows.back().deltas.push_back(d[i]);

@@ -755,7 +755,7 @@ const std::vector<std::string> kGridSettings = [] {
 }();
 
 std::vector<std::string> grid_values(const batch::VariantRow& r) {
-  return {r.grid.values.begin(), r.grid.values.end()};
+  return {r.grid.values().begin(), r.grid.values().end()};
 }
 
 SweepAxes sweep_axes(const std::vector<batch::VariantRow>& rows) {

@@ -159,7 +159,17 @@ const std::array<GridAxis, kGridAxisCount> kGridAxes{{
 const GridAxis& grid_axis(GridAxisId id) { return kGridAxes[static_cast<std::size_t>(id)]; }
 
 GridPoint::GridPoint() {
-  for (const GridAxis& a : kGridAxes) (*this)[a.id] = a.default_value;
+  static const std::shared_ptr<Values> defaults = [] {
+    auto v = std::make_shared<Values>();
+    for (const GridAxis& a : kGridAxes) (*v)[static_cast<std::size_t>(a.id)] = a.default_value;
+    return v;
+  }();
+  values_ = defaults;
+}
+
+GridPoint::Values& GridPoint::own() {
+  if (values_.use_count() > 1) values_ = std::make_shared<Values>(*values_);
+  return *values_;
 }
 
 std::vector<RunAxis> departs_on(const GridAxis& axis, const std::string& value) {
@@ -187,7 +197,7 @@ std::string grid_point_text(const GridPoint& point, std::string_view separator) 
   std::string out;
   for (std::size_t k = 0; k < kGridAxisCount; ++k) {
     if (k) out += separator;
-    out += point.values[k];
+    out += point[k];
   }
   return out;
 }

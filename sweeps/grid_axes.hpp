@@ -12,6 +12,7 @@
 #pragma once
 #include <array>
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -68,15 +69,24 @@ struct GridAxis {
 extern const std::array<GridAxis, kGridAxisCount> kGridAxes;
 const GridAxis& grid_axis(GridAxisId id);
 
-// One value per axis, in the table's order.
-struct GridPoint {
-  std::array<std::string, kGridAxisCount> values;
-
+// One value per axis, in the table's order. Copies share one array of
+// values until one of them is changed (a Monte-Carlo grid point's samples
+// are thousands of copies: measured, 1.1 kB a variant more without it).
+class GridPoint {
+ public:
+  using Values = std::array<std::string, kGridAxisCount>;
   GridPoint();  // every axis at its default
-  const std::string& operator[](GridAxisId id) const { return values[static_cast<std::size_t>(id)]; }
-  std::string& operator[](GridAxisId id) { return values[static_cast<std::size_t>(id)]; }
-  bool operator==(const GridPoint&) const = default;
-  bool operator<(const GridPoint& o) const { return values < o.values; }
+  const Values& values() const { return *values_; }
+  const std::string& operator[](GridAxisId id) const { return (*values_)[static_cast<std::size_t>(id)]; }
+  const std::string& operator[](std::size_t k) const { return (*values_)[k]; }
+  std::string& operator[](GridAxisId id) { return own()[static_cast<std::size_t>(id)]; }
+  std::string& operator[](std::size_t k) { return own()[k]; }
+  bool operator==(const GridPoint& o) const { return values_ == o.values_ || *values_ == *o.values_; }
+  bool operator<(const GridPoint& o) const { return *values_ < *o.values_; }
+
+ private:
+  Values& own();  // this point's own copy, made on the first change of a shared one
+  std::shared_ptr<Values> values_;
 };
 
 // The run axes a value of `axis` departs from the defaults on.

@@ -395,7 +395,7 @@ std::vector<Variant> expand(const VariantSpec& spec) {
     std::array<std::size_t, kGridAxisCount> at{};
     for (bool more = true; more;) {
       GridPoint point;
-      for (std::size_t k = 0; k < kGridAxisCount; ++k) point.values[k] = spec.grid[k][at[k]];
+      for (std::size_t k = 0; k < kGridAxisCount; ++k) point[k] = spec.grid[k][at[k]];
       for (long smp = samples > 0 ? 0 : -1; smp < std::max(samples, 0L); ++smp) {
         Variant v;
         v.index = out.size();

@@ -87,7 +87,7 @@ TEST(GridAxes, StoreKeepsEveryAxisColumnTyped) {
   const char* values[] = {"dp54", "0.0025", "table-500m", "geocentric", "spreadsheet", "3", "isothermal",
                           "zero-inertial-rate", "0.02", "half"};
   static_assert(std::size(values) == sweeps::kGridAxisCount);
-  for (std::size_t k = 0; k < sweeps::kGridAxisCount; ++k) rows[1].grid.values[k] = values[k];
+  for (std::size_t k = 0; k < sweeps::kGridAxisCount; ++k) rows[1].grid[k] = values[k];
   const std::vector<batch::CaseLayout> cases{{"c", {"altitudeMsl_ft"}, {"ft"}, {0.0, 1.0}}};
   const batch::StoreHeader header{"0", "test", "axes", "cases = [\"c\"]\n", 1, {}, ""};
   batch::BatchStore::create(dir / "s.h5", header, rows, cases).finalize(batch::RunAttributes{});

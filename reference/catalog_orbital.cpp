@@ -31,6 +31,7 @@ CalendarUtc parse_epoch(const ScenarioReader& r, const toml::table& t) {
 void read_orbit(const ScenarioReader& r, const toml::table& root, OrbitalDefinition& d) {
   const toml::table& o = r.table(root, "orbit", "orbit");
   r.only_keys(o, {"epoch_utc", "inertial_frame", "tai_minus_utc_s", "ut1_minus_utc_s", "polar_motion", "earth_orientation",
+                  "time_models",
                   "gm_m3_s2", "earth_rotation_rate_rad_s", "equatorial_radius_m", "inverse_flattening", "sun_gm_m3_s2",
                   "moon_gm_m3_s2"},
               "orbit");
@@ -43,6 +44,12 @@ void read_orbit(const ScenarioReader& r, const toml::table& root, OrbitalDefinit
     r.fail(o.get("polar_motion"), "orbit.polar_motion = true is not supported (the cases run with it off)");
   if (r.string(o, "earth_orientation", "orbit.earth_orientation") != "iau76-80")
     r.fail(o.get("earth_orientation"), "orbit.earth_orientation: expected \"iau76-80\"");
+  if (o.get("time_models")) {
+    const std::string tm = r.string(o, "time_models", "orbit.time_models");
+    if (tm == "interpolated") d.time_models = OrbitalTimeModels::Interpolated;
+    else if (tm == "direct") d.time_models = OrbitalTimeModels::Direct;
+    else r.fail(o.get("time_models"), "orbit.time_models '" + tm + "': expected interpolated or direct");
+  }
   auto positive = [&](const char* key) {
     const double v = r.number(o, key, std::string("orbit.") + key);
     if (!(v > 0.0)) r.fail(o.get(key), std::string("orbit.") + key + " must be positive");

@@ -16,6 +16,7 @@
 // Times t are seconds after the epoch, in UTC seconds (no leap second falls
 // inside an 8-hour run, so elapsed SI seconds = elapsed UTC seconds).
 #pragma once
+#include "core/math/chebyshev.hpp"
 #include "core/math/types.hpp"
 
 namespace sixdof {
@@ -67,6 +68,12 @@ struct EarthOrientationState {
   Matrix3 R_EI;        // J2000 -> Earth-fixed
 };
 
+// What a flight needs of the orientation at every derivative.
+struct EarthRotation {
+  Matrix3 R_EI;            // J2000 -> Earth-fixed
+  double gast_rad = 0.0;   // [0, 2 pi)
+};
+
 class EarthOrientation {
  public:
   // omega_rad_s: the Earth rotation rate the case uses for the co-rotating
@@ -75,12 +82,40 @@ class EarthOrientation {
 
   EarthOrientationState at(double t_s) const;
   Matrix3 R_EI(double t_s) const { return at(t_s).R_EI; }
+  EarthRotation rotation(double t_s) const;
+  // The parts that vary slowly (periods of days and longer), interpolated by
+  // InterpolatedEarthOrientation: NP = N P and the equation of the equinoxes.
+  struct SlowPart {
+    Matrix3 NP;
+    double equation_of_equinoxes_rad = 0.0;
+  };
+  SlowPart slow_part(double t_s) const;
+  double gmst_rad(double t_s) const;  // GMST82(UT1): the fast rotation, cheap, kept analytic
+  // R_EI = R3(GAST) NP with GAST = GMST + equation of the equinoxes.
+  static EarthRotation compose(const SlowPart& slow, double gmst_rad);
   Vector3 omega_IE_E() const { return Vector3(0.0, 0.0, omega_rad_s_); }
   const TimeScales& time() const { return time_; }
 
  private:
   TimeScales time_;
   double omega_rad_s_;
+};
+
+// EarthOrientation::rotation with the slow part (NP, equation of the
+// equinoxes: nutation periods >= 4.68 d, precession) from a lazily built
+// Chebyshev cache (core/math/chebyshev.hpp), and GMST, the fast rotation,
+// analytic. Error against the direct evaluation with 1 h segments of degree 8
+// (the orbital cases' setting): rounding level, ~1e-15 rad; the bound and its
+// test in tests/orbital/test_time_model_cache.cpp. One instance per flight.
+class InterpolatedEarthOrientation {
+ public:
+  explicit InterpolatedEarthOrientation(const EarthOrientation& direct,
+                                        const ChebyshevSettings& settings);
+  EarthRotation rotation(double t_s);
+
+ private:
+  EarthOrientation direct_;
+  ChebyshevSegments<10> slow_;  // NP row-major, then the equation of the equinoxes
 };
 
 }  // namespace sixdof

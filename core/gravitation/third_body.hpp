@@ -19,8 +19,17 @@
 // equator differs by the frame bias (23 mas = 1.1e-7 rad), a negligible
 // rotation of the perturbation.
 // A JPL-file implementation of Ephemeris can be plugged in unchanged.
+//
+// InterpolatedEphemeris: the Sun and the Moon at t seconds after a run's
+// epoch from a lazily built Chebyshev cache of an Ephemeris (both bodies; the
+// orbital cases use 1 h segments of degree 8). The error bound, derived from
+// the segment length and the degree, and the effect on an 8 h end state are
+// tested in tests/orbital/test_time_model_cache.cpp. One instance per flight.
 #pragma once
+#include <memory>
+
 #include "core/earth/orientation.hpp"
+#include "core/math/chebyshev.hpp"
 #include "core/math/types.hpp"
 
 namespace sixdof {
@@ -36,6 +45,23 @@ class ErfaEphemeris final : public Ephemeris {
  public:
   Vector3 r_ES_I(const JulianDate& tdb) const override;
   Vector3 r_EM_I(const JulianDate& tdb) const override;
+};
+
+// Earth centre -> Sun and -> Moon [m], J2000/ICRS axes, at one instant.
+struct SunMoonPositions {
+  Vector3 r_ES_I, r_EM_I;
+};
+SunMoonPositions sun_moon_positions(const Ephemeris& ephemeris, const TimeScales& time, double t_s);
+
+class InterpolatedEphemeris {
+ public:
+  // Shares the (immutable, thread-safe) ephemeris; the cache itself is not.
+  InterpolatedEphemeris(std::shared_ptr<const Ephemeris> ephemeris, const TimeScales& time,
+                        const ChebyshevSettings& settings);
+  SunMoonPositions at(double t_s);
+
+ private:
+  ChebyshevSegments<6> positions_;  // Sun xyz, Moon xyz [m]
 };
 
 Vector3 third_body_acceleration_I(const Vector3& r_EB_I, const Vector3& r_EP_I, double mu_P_m3_s2);

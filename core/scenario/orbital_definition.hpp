@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/earth/orientation.hpp"
+#include "core/math/chebyshev.hpp"
 #include "core/math/euler_sequences.hpp"
 #include "core/math/types.hpp"
 
@@ -15,6 +16,12 @@ namespace sixdof {
 enum class OrbitalGravity { InverseSquare, SphericalHarmonics };
 enum class OrbitalAtmosphere { Off, ConstantDensity, Met2 };
 enum class OrbitalEphemeris { None, Erfa };
+// How the time-only models (Earth orientation, Sun and Moon positions) are
+// evaluated at each derivative: from a per-flight Chebyshev cache of their
+// slow parts (GMST stays analytic; OrbitalDefinition::time_model_cache; the
+// error bounds in tests/orbital/test_time_model_cache.cpp), or by ERFA
+// directly every time (the reference the cache is tested against).
+enum class OrbitalTimeModels { Interpolated, Direct };
 // LvlhHeld: w_IB_B = (inertial rate of LVLH, body axes) + w_LB_B.
 // Inertial: w_IB_B = R_BL w_IB_L, a given inertial rate (0 in 8A/9A/9C).
 enum class OrbitalRateMode { LvlhHeld, Inertial };
@@ -30,6 +37,11 @@ struct OrbitalDefinition {
   // Time and Earth (ORBITAL_CASES.md §1.2, §1.3)
   CalendarUtc epoch_utc;
   TimeScaleOffsets time_offsets;
+  OrbitalTimeModels time_models = OrbitalTimeModels::Interpolated;  // [orbit] time_models
+  // 1 h segments of degree 8: errors at the rounding level (~1e-15 rad,
+  // Moon ~1e-6 m; the Sun at its direct series' own ~1 m rounding), while
+  // building costs 9 direct evaluations an hour against 14,400 derivatives.
+  ChebyshevSettings time_model_cache{3600.0, 8};
   double gm_m3_s2 = 0.0;
   double earth_rotation_rate_rad_s = 0.0;
   double equatorial_radius_m = 0.0;   // gravity-field reference radius and ellipsoid a

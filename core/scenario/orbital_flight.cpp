@@ -70,6 +70,10 @@ OrbitalFlight::OrbitalFlight(const OrbitalDefinition& def, const OrbitalModels& 
       ellipsoid_{"wgs84-orbital", def.equatorial_radius_m, 1.0 / def.inverse_flattening,
                  def.earth_rotation_rate_rad_s} {
   inertia_inv_B_ = models.mass.inertia_B_kg_m2.inverse();
+  if (def.time_models == OrbitalTimeModels::Interpolated) {
+    cached_orientation_.emplace(orientation_, def.time_model_cache);
+    if (models.ephemeris) cached_sun_moon_.emplace(models.ephemeris, orientation_.time(), def.time_model_cache);
+  }
   if (def.drag && def.atmosphere == OrbitalAtmosphere::Off)
     throw std::invalid_argument("drag needs an atmosphere (environment.atmosphere is \"off\")");
 }
@@ -100,7 +104,7 @@ OrbitalObservation OrbitalFlight::evaluate(double t, const State13& x, bool for_
   const bool needs_air = d.drag || (for_output && d.atmosphere != OrbitalAtmosphere::Off);
   const bool needs_earth = for_output || models_.harmonics || needs_air;
   if (needs_earth) {
-    o.earth = orientation_.at(t);
+    o.earth = earth_rotation(t);
     o.has_earth = true;
     o.r_EB_E = o.earth.R_EI * o.r_EB_I;
   }
@@ -108,11 +112,9 @@ OrbitalObservation OrbitalFlight::evaluate(double t, const State13& x, bool for_
   else o.g_planet_I = inverse_square_acceleration(o.r_EB_I, d.gm_m3_s2);
 
   if (models_.ephemeris) {
-    const JulianDate tdb = orientation_.time().tdb(t);
-    if (d.sun_gravity)
-      o.a_third_body_I += third_body_acceleration_I(o.r_EB_I, models_.ephemeris->r_ES_I(tdb), d.sun_gm_m3_s2);
-    if (d.moon_gravity)
-      o.a_third_body_I += third_body_acceleration_I(o.r_EB_I, models_.ephemeris->r_EM_I(tdb), d.moon_gm_m3_s2);
+    const SunMoonPositions p = sun_moon(t);
+    if (d.sun_gravity) o.a_third_body_I += third_body_acceleration_I(o.r_EB_I, p.r_ES_I, d.sun_gm_m3_s2);
+    if (d.moon_gravity) o.a_third_body_I += third_body_acceleration_I(o.r_EB_I, p.r_EM_I, d.moon_gm_m3_s2);
   }
 
   if (for_output || needs_air) o.position = geodetic_from_ecef(ellipsoid_, o.r_EB_E);
@@ -155,6 +157,14 @@ OrbitalObservation OrbitalFlight::evaluate(double t, const State13& x, bool for_
   o.torque_B_Nm = o.gg_torque_B_Nm + active_torque_B_;
   o.a_EB_I = o.g_planet_I + o.a_third_body_I + o.a_drag_I + o.R_BI.transpose() * active_force_B_ / m;
   return o;
+}
+
+EarthRotation OrbitalFlight::earth_rotation(double t) const {
+  return cached_orientation_ ? cached_orientation_->rotation(t) : orientation_.rotation(t);
+}
+
+SunMoonPositions OrbitalFlight::sun_moon(double t) const {
+  return cached_sun_moon_ ? cached_sun_moon_->at(t) : sun_moon_positions(*models_.ephemeris, orientation_.time(), t);
 }
 
 void OrbitalFlight::operator()(double t, const State13& x, State13& dxdt) const {

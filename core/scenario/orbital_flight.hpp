@@ -57,7 +57,7 @@ struct OrbitalObservation {
   double t_s = 0.0;
   Vector3 r_EB_I, v_EB_I, w_IB_B;
   Matrix3 R_BI;
-  EarthOrientationState earth{};   // valid when has_earth
+  EarthRotation earth{};           // valid when has_earth
   bool has_earth = false;
   Vector3 r_EB_E = Vector3::Zero();
   Geodetic position;
@@ -100,10 +100,19 @@ class OrbitalFlight {
   std::optional<State13> given_initial_state_;
   OrbitalObservation evaluate(double t, const State13& x, bool for_output) const;
   bool records_atmosphere() const;
+  // The time-only models as def_.time_models asks (cached or direct).
+  EarthRotation earth_rotation(double t) const;
+  SunMoonPositions sun_moon(double t) const;
 
   const OrbitalDefinition& def_;
   const OrbitalModels& models_;
   EarthOrientation orientation_;
+  // Interpolated time models: per flight (one thread), filled lazily segment
+  // by segment as the run's time advances; mutable because a derivative
+  // evaluation (const) may have to build the next segment. Empty when
+  // def_.time_models is Direct (the ephemeris also when no third body is on).
+  mutable std::optional<InterpolatedEarthOrientation> cached_orientation_;
+  mutable std::optional<InterpolatedEphemeris> cached_sun_moon_;
   EarthModel ellipsoid_;
   Matrix3 inertia_inv_B_;
   Vector3 active_force_B_ = Vector3::Zero();

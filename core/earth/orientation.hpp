@@ -109,8 +109,7 @@ class EarthOrientation {
 // test in tests/orbital/test_time_model_cache.cpp. One instance per flight.
 class InterpolatedEarthOrientation {
  public:
-  explicit InterpolatedEarthOrientation(const EarthOrientation& direct,
-                                        const ChebyshevSettings& settings);
+  InterpolatedEarthOrientation(const EarthOrientation& direct, const ChebyshevSettings& settings);
   EarthRotation rotation(double t_s);
 
  private:

@@ -12,6 +12,10 @@
 //                       (co-rotating atmosphere), no torque (ballistic drag
 //                       through the CM, as JEOD's DRAG_OPT_CD)
 //   force pulses        body-fixed, through the CM
+// Earth orientation and the Sun and Moon depend on time only: by default
+// they come from a per-flight Chebyshev cache (OrbitalDefinition::time_models,
+// InterpolatedEarthOrientation, InterpolatedEphemeris; errors at the rounding
+// level, tests/orbital/test_time_model_cache.cpp), or from ERFA directly.
 // Torques about the CM (body axes): central-field gravity gradient
 // (gravity_gradient.hpp) and body-fixed torque pulses.
 //

@@ -75,13 +75,15 @@ constexpr double kMoonA_m = 4.067e8;
 const double kSunW_rad_s = 2.0 * 2.0 * M_PI / (365.25636 * kDay_s);
 constexpr double kSunA_m = 1.521e11;
 constexpr double kBarycentreA_m = 4.067e8 * 0.01215;
-// Rounding of the direct series themselves. eraEpv00's arguments are
-// a + b t with t in Julian years (7.9 at the epoch) and b up to 6283 rad/yr
-// for the principal term: 0.5 ulp(5e4 rad) = 3.6e-12 rad of phase on 1 au,
-// 0.55 m; with the few largest terms, 2 m. eraMoon98's arguments are in
-// degrees of a few 1e4: 0.5 ulp(4e4 deg) = 6.3e-14 rad on 4e8 m, 2.5e-5 m;
+// Rounding of the direct series themselves (what the samples and the
+// compared values carry). eraEpv00: t in Julian years (7.9 at the epoch),
+// 0.5 ulp = 4.4e-16 yr = 1.4e-8 s, 0.4 mm at the Earth's 30 km/s; the
+// principal argument 6.283 t = 49.5 rad, 0.5 ulp = 3.6e-15 rad on 1 au,
+// 0.5 mm; with the next terms and the sums, 2 mm. eraMoon98: t in Julian
+// centuries, 0.5 ulp(0.079) = 2.2e-8 s at 1 km/s, 2e-5 m; arguments of
+// ~4e4 deg, 0.5 ulp = 6.4e-14 rad on 3.8e8 m, 2.4e-5 m; with the sums,
 // 1e-4 m. ERFA's orientation: a few eps on elements of order 1.
-constexpr double kSunSeriesRounding_m = 2.0;
+constexpr double kSunSeriesRounding_m = 2e-3;
 constexpr double kMoonSeriesRounding_m = 1e-4;
 constexpr double kOrientationSeriesRounding = 8.0 * kEps;
 

@@ -27,6 +27,8 @@
 #include <string>
 #include <utility>
 
+#include "core/math/units.hpp"
+
 namespace sixdof {
 
 struct ChebyshevSettings {
@@ -110,13 +112,13 @@ class ChebyshevSegments {
     s.start_s = start_s;
     std::array<Sample, kMaxDegree + 1> samples{};
     for (int j = 0; j < n; ++j) {
-      const double x = std::cos(M_PI * (j + 0.5) / n);
+      const double x = std::cos(units::kPi * (j + 0.5) / n);
       samples[j] = f_(start_s + 0.5 * settings_.segment_s * (1.0 + x));
     }
     for (int m = 0; m < n; ++m) {
       Sample sum{};
       for (int j = 0; j < n; ++j) {
-        const double w = std::cos(M_PI * m * (j + 0.5) / n);
+        const double w = std::cos(units::kPi * m * (j + 0.5) / n);
         for (int i = 0; i < K; ++i) sum[i] += w * samples[j][i];
       }
       for (int i = 0; i < K; ++i) s.c[m][i] = (m == 0 ? 1.0 : 2.0) / n * sum[i];

@@ -29,6 +29,24 @@ option(SIXDOF_WITH_MPI "Build the MPI batch engine when an MPI library is found"
 if(SIXDOF_WITH_MPI)
   find_package(MPI COMPONENTS C)
 endif()
+# Optional: the `sixdof` Python module (pybind11 and NumPy; docs/python.md).
+# Debian's interpreter by default: the python3 first on PATH may be another
+# build without NumPy, and the module must match the interpreter that loads it.
+option(SIXDOF_WITH_PYTHON "Build the Python module when pybind11, Python 3 and NumPy are found" ON)
+# Not in the sanitizer builds (SIXDOF_FUZZ, scripts/sanitize.sh): an
+# instrumented extension would need the ASan runtime preloaded into python.
+if(SIXDOF_WITH_PYTHON AND NOT SIXDOF_FUZZ)
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module NumPy)
+  if(Python3_FOUND AND Python3_NumPy_FOUND)
+    find_package(pybind11 2.6 CONFIG)  # after Python3: pybind11 then uses FindPython's targets
+  endif()
+  if(NOT pybind11_FOUND)
+    message(STATUS "sixdof: Python module not built (needs pybind11-dev, python3-dev and python3-numpy)")
+  endif()
+endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 # No FMA contraction anywhere: the lane path (core/lanes/) is bit-identical to
@@ -63,6 +81,9 @@ add_subdirectory(sweeps)
 add_subdirectory(batch)
 add_subdirectory(cli)
 add_subdirectory(bench)
+if(SIXDOF_WITH_PYTHON AND NOT SIXDOF_FUZZ AND pybind11_FOUND)
+  add_subdirectory(python)
+endif()
 
 if(SIXDOF_BUILD_TESTS)
   enable_testing()

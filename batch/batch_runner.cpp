@@ -162,6 +162,13 @@ struct EncodedChunk {
 
 }  // namespace
 
+void require_batch_kind(const sweeps::VariantSpec& spec, const std::string& command) {
+  if (command == "mc" && spec.samples <= 0)
+    throw std::invalid_argument("mc: the spec has no [monte_carlo] section with samples > 0");
+  if (command == "sweep" && spec.samples > 0)
+    throw std::invalid_argument("sweep: the spec has a [monte_carlo] section; use 'sixdof mc'");
+}
+
 BatchReport run_batch(const sweeps::VariantSpec& spec, const reference::Catalog& catalog, const fs::path& data_dir,
                       const fs::path& store_file, const BatchOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -288,8 +295,9 @@ BatchReport run_batch(const sweeps::VariantSpec& spec, const reference::Catalog&
   // A chunk's variants: eligible ones in lane packs (lane_packs.hpp), the rest alone.
   std::atomic<std::size_t> in_lane_packs{0};
   const int lanes = lanes_on ? options.lanes : 0;
+  const auto cancelled = [&] { return options.cancel && options.cancel->load(); };
   auto run_chunk = [&](std::size_t position) {
-    if (writer_failed) return;
+    if (writer_failed || cancelled()) return;
     const StoreChunk& chunk = store->chunks()[position];
     std::vector<RunResult> results(chunk.variants.size());
     std::map<std::size_t, std::size_t> slot;
@@ -331,6 +339,9 @@ BatchReport run_batch(const sweeps::VariantSpec& spec, const reference::Catalog&
   writer.join();
   if (writer_error) std::rethrow_exception(writer_error);
   progress.finish();
+  if (cancelled() && done < variants.size())
+    throw BatchCancelled(store_file.string() + ": interrupted with " + std::to_string(done) + " of " +
+                         std::to_string(variants.size()) + " variants stored; resume finishes it");
   if (options.partition && !options.partition->finish(store, done, failed)) return {};
 
   report.variants_s = seconds();

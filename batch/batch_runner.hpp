@@ -6,6 +6,7 @@
 // not by the sample count), a progress display of every phase, --resume,
 // and the CSV summaries at the end.
 #pragma once
+#include <atomic>
 #include <filesystem>
 #include <functional>
 #include <optional>
@@ -52,7 +53,23 @@ struct BatchOptions {
   std::string sixdof_version = "?";
   std::string git_revision = "?";
   BatchPartition* partition = nullptr;  // under MPI (batch/mpi_batch.hpp)
+  // Set (by another thread) to stop: no further chunk starts, the running
+  // ones are stored, and run_batch throws BatchCancelled. The store is then
+  // what a kill leaves (resumable), only without waiting for a kill. The CLI
+  // needs none (Ctrl-C kills it, the journal survives); the Python module
+  // sets it on KeyboardInterrupt, which must not kill the interpreter.
+  const std::atomic<bool>* cancel = nullptr;
 };
+
+// run_batch stopped through BatchOptions::cancel; what() names the store and
+// how many variants it holds.
+struct BatchCancelled : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// `sweep` runs a spec without [monte_carlo], `mc` one with samples > 0:
+// std::invalid_argument naming the command otherwise.
+void require_batch_kind(const sweeps::VariantSpec& spec, const std::string& command);
 
 struct BatchReport {
   std::size_t variants = 0, ran = 0, ok = 0, failed = 0;

@@ -45,10 +45,7 @@ int cmd_batch(const CommonOptions& opt, const BatchCommandOptions& b) {
     spec.source_text = text.str();
     sweeps::validate(spec, catalog, data_dir);
   }
-  if (b.command == "mc" && spec.samples <= 0)
-    throw std::invalid_argument("mc: the spec has no [monte_carlo] section with samples > 0");
-  if (b.command == "sweep" && spec.samples > 0)
-    throw std::invalid_argument("sweep: the spec has a [monte_carlo] section; use 'sixdof mc'");
+  batch::require_batch_kind(spec, b.command);
   batch::BatchOptions options;
   options.threads = b.threads;
   options.quiet = opt.quiet;

@@ -34,17 +34,7 @@
 
 namespace sixdof::cli {
 namespace fs = std::filesystem;
-RunSettings run_settings(const CommonOptions& opt) {
-  RunSettings s;
-  Scenario unused;  // only the constants set, which has no run option, changes the scenario
-  for (const sweeps::GridAxis& axis : sweeps::kGridAxes) {
-    if (!axis.run_option) continue;
-    axis.check(opt.grid[axis.id]);
-    axis.apply(opt.grid[axis.id], unused, s);
-  }
-  s.stop_outside_tables = opt.stop_outside_tables;
-  return s;
-}
+RunSettings run_settings(const CommonOptions& opt) { return sweeps::run_settings(opt.grid, opt.stop_outside_tables); }
 
 void refuse_unhonoured_options(const CommonOptions& opt, const std::vector<const Scenario*>& scenarios, bool all_cases) {
   for (const sweeps::GridAxis& axis : sweeps::kGridAxes) {
@@ -71,9 +61,7 @@ namespace {
 std::vector<const Scenario*> select(const reference::Catalog& catalog, const std::vector<std::string>& ids) {
   std::vector<const Scenario*> out;
   for (const std::string& id : ids) {
-    const Scenario& s = catalog.find(id);
-    if (!s.runnable) throw std::invalid_argument("case " + id + " is defined but not runnable yet: " + s.not_runnable_reason);
-    out.push_back(&s);
+    out.push_back(&catalog.find_runnable(id));
   }
   return out;
 }
@@ -279,9 +267,7 @@ int run_and_report(const CommonOptions& opt, const std::vector<const Scenario*>&
 }  // namespace
 
 std::filesystem::path cases_dir(const CommonOptions& opt) {
-  if (opt.cases_dir) return *opt.cases_dir;
-  if (const char* env = std::getenv("SIXDOF_CASES"); env && *env) return env;
-  return SIXDOF_CASES_DIR;
+  return reference::resolve_cases_dir(opt.cases_dir, SIXDOF_CASES_DIR);
 }
 
 reference::Catalog load_catalog(const CommonOptions& opt) { return reference::Catalog::load(cases_dir(opt)); }

@@ -41,7 +41,8 @@ int cmd_daveml_check(const std::string& file, bool quiet);
 // Trims an aircraft case with each of the three trim definitions (or only the
 // one given with --trim-definition) and prints the solution and residuals.
 int cmd_trim(const CommonOptions& opt, const std::string& id, bool only_selected_definition);
-// The implementation choices of --integrator, --step, --atmosphere, ... (core/scenario/simulation.hpp).
+// The implementation choices of --integrator, --step, --atmosphere, ...
+// (sweeps::run_settings of the options' grid point).
 RunSettings run_settings(const CommonOptions& opt);
 // A run option that changes nothing for a case named on the command line is
 // refused (std::invalid_argument naming the option, the case and why), as a

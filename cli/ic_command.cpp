@@ -17,9 +17,7 @@ int cmd_ic(const CommonOptions& opt, const IcCommandOptions& ic) {
   const InitialConditionsFormat format = initial_conditions_format_from_name(ic.format);
   const reference::Catalog catalog = load_catalog(opt);
   const fs::path data_dir = reference::resolve_data_dir(opt.data_dir, SIXDOF_DEFAULT_DATA_DIR);
-  const Scenario& nominal = catalog.find(ic.case_id);
-  if (!nominal.runnable)
-    throw std::invalid_argument("case " + ic.case_id + " is defined but not runnable yet: " + nominal.not_runnable_reason);
+  const Scenario& nominal = catalog.find_runnable(ic.case_id);
   if ((ic.sample || ic.variant) && !ic.spec_file)
     throw std::invalid_argument("--sample and --variant select a variant of a spec: give --spec FILE");
 
@@ -29,32 +27,16 @@ int cmd_ic(const CommonOptions& opt, const IcCommandOptions& ic) {
   if (ic.spec_file) {
     // The variant exactly as a batch of this spec runs it (same draws).
     const sweeps::VariantSpec spec = sweeps::read_variant_spec(*ic.spec_file, catalog, data_dir);
-    const std::vector<sweeps::Variant> variants = sweeps::expand(spec);
-    const sweeps::Variant* chosen = nullptr;
-    for (const sweeps::Variant& v : variants) {
-      if (ic.variant ? v.index == *ic.variant : (v.case_id == ic.case_id && v.sample == ic.sample.value_or(-1))) {
-        chosen = &v;
-        break;
-      }
-    }
-    if (!chosen)
-      throw std::invalid_argument(*ic.spec_file + ": no variant " +
-                                  (ic.variant ? std::to_string(*ic.variant)
-                                              : "of case " + ic.case_id + " with sample " + std::to_string(ic.sample.value_or(-1))) +
-                                  " (" + std::to_string(variants.size()) + " variants, samples 0.." +
-                                  std::to_string(spec.samples > 0 ? spec.samples - 1 : 0) + ")");
-    if (chosen->case_id != ic.case_id)
-      throw std::invalid_argument(*ic.spec_file + ": variant " + std::to_string(chosen->index) + " is of case " +
-                                  chosen->case_id + ", not " + ic.case_id);
-    std::tie(scenario, settings) = sweeps::materialize(spec, *chosen, catalog.find(chosen->case_id), data_dir);
+    const sweeps::Variant chosen = sweeps::select_variant(spec, *ic.spec_file, ic.case_id, ic.sample, ic.variant);
+    std::tie(scenario, settings) = sweeps::materialize(spec, chosen, catalog.find(chosen.case_id), data_dir);
     // An initial-state file that `run --ic` would not reproduce the sample from is not written.
-    const std::vector<std::string> beyond = sweeps::beyond_initial_state(spec, *chosen);
+    const std::vector<std::string> beyond = sweeps::beyond_initial_state(spec, chosen);
     if (!beyond.empty()) {
       std::string names;
       for (const std::string& n : beyond) names += (names.empty() ? "" : ", ") + n;
-      const std::string why = *ic.spec_file + ": variant " + std::to_string(chosen->index) + " also changes " + names +
+      const std::string why = *ic.spec_file + ": variant " + std::to_string(chosen.index) + " also changes " + names +
                               ", which an initial-state file does not carry; replay it with 'sixdof mc " +
-                              *ic.spec_file + " --sample " + std::to_string(chosen->sample) + "'";
+                              *ic.spec_file + " --sample " + std::to_string(chosen.sample) + "'";
       if (ic.out_file) throw std::invalid_argument(why + " (no file written)");
       std::cerr << "sixdof: note: " << why << "\n";
     }

@@ -259,6 +259,12 @@ const Scenario& Catalog::find(const std::string& id) const {
   throw ScenarioError(m.str());
 }
 
+const Scenario& Catalog::find_runnable(const std::string& id) const {
+  const Scenario& s = find(id);
+  if (!s.runnable) throw std::invalid_argument("case " + id + " is defined but not runnable yet: " + s.not_runnable_reason);
+  return s;
+}
+
 std::vector<const Scenario*> Catalog::runnable() const {
   std::vector<const Scenario*> out;
   for (const Scenario& s : scenarios_)

@@ -43,6 +43,8 @@ class Catalog {
   const std::vector<Scenario>& all() const { return scenarios_; }
   // Throws ScenarioError listing the known ids when `id` is not one of them.
   const Scenario& find(const std::string& id) const;
+  // find(), and std::invalid_argument with the reason when it is not runnable yet.
+  const Scenario& find_runnable(const std::string& id) const;
   std::vector<const Scenario*> runnable() const;
 
  private:

@@ -54,4 +54,10 @@ std::filesystem::path resolve_data_dir(std::optional<std::string> cli_value,
   return dir;
 }
 
+std::filesystem::path resolve_cases_dir(const std::optional<std::string>& cli_value, const char* default_dir) {
+  if (cli_value) return *cli_value;
+  if (const char* env = std::getenv("SIXDOF_CASES"); env && *env) return env;
+  return default_dir ? default_dir : "";
+}
+
 }  // namespace sixdof::reference

@@ -33,4 +33,9 @@ class DataDirError : public std::runtime_error {
 std::filesystem::path resolve_data_dir(std::optional<std::string> cli_value,
                                        const char* default_dir);
 
+// The scenario catalog directory: cli_value if given, else $SIXDOF_CASES if
+// set and non-empty, else default_dir (the build's reference/cases). Not
+// validated here: Catalog::load names a missing directory.
+std::filesystem::path resolve_cases_dir(const std::optional<std::string>& cli_value, const char* default_dir);
+
 }  // namespace sixdof::reference

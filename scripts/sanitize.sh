@@ -10,13 +10,17 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 dir=${SIXDOF_ASAN_DIR:-build-asan}
+# No Python module here: an ASan-instrumented extension needs the ASan
+# runtime preloaded into the (uninstrumented) interpreter, and the module
+# adds no code of its own worth that; the Release build tests it.
+nopython=-DSIXDOF_WITH_PYTHON=OFF
 if command -v clang++ >/dev/null && command -v clang >/dev/null; then
   cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang \
-    -DSIXDOF_FUZZ=ON
+    -DSIXDOF_FUZZ=ON "$nopython"
 else
   flags="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
   cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_C_FLAGS="$flags" \
-    -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined"
+    -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" "$nopython"
 fi
 cmake --build "$dir" -j "$(nproc)"
 export ASAN_OPTIONS=${ASAN_OPTIONS:-halt_on_error=1:abort_on_error=1:detect_leaks=1:strict_string_checks=1}

@@ -156,6 +156,18 @@ const std::array<GridAxis, kGridAxisCount> kGridAxes{{
      GridColumn::Text, "", "omitted", inertia_accepted, inertia_check, inertia_apply, RunAxis::InertiaRateTerm, nullptr},
 }};
 
+RunSettings run_settings(const GridPoint& point, bool stop_outside_tables) {
+  RunSettings s;
+  Scenario unused;  // only the constants set, which has no run option, changes the scenario
+  for (const GridAxis& axis : kGridAxes) {
+    if (!axis.run_option) continue;
+    axis.check(point[axis.id]);
+    axis.apply(point[axis.id], unused, s);
+  }
+  s.stop_outside_tables = stop_outside_tables;
+  return s;
+}
+
 const GridAxis& grid_axis(GridAxisId id) { return kGridAxes[static_cast<std::size_t>(id)]; }
 
 GridPoint::GridPoint() {

@@ -89,6 +89,10 @@ std::string unhonoured(const Scenario& scenario, const GridAxis& axis, const std
 // Checks every value (std::invalid_argument naming the first bad one) and
 // applies them in the table's order.
 void apply_grid_point(const GridPoint& point, Scenario& scenario, RunSettings& settings);
+// The settings of one run (run, check, ic, trim, compare; the Python
+// module's run()): the axes that have a run option, checked and applied in
+// the table's order; the others (the constants set) stay at their defaults.
+RunSettings run_settings(const GridPoint& point, bool stop_outside_tables);
 // "rk4, 0.01, equations, full, si, 0, standard, ...": one value per axis.
 std::string grid_point_text(const GridPoint& point, std::string_view separator = ",");
 

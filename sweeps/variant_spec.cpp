@@ -249,8 +249,13 @@ VariantSpec read_variant_spec(const std::filesystem::path& file, const reference
   if (!in) throw SpecError(file.string() + ": cannot open variant spec");
   std::stringstream buf;
   buf << in.rdbuf();
+  return read_variant_spec_text(file, buf.str(), catalog, data_dir);
+}
+
+VariantSpec read_variant_spec_text(const std::filesystem::path& file, std::string text,
+                                   const reference::Catalog& catalog, const std::filesystem::path& data_dir) {
   VariantSpec spec;
-  spec.source_text = buf.str();
+  spec.source_text = std::move(text);
   toml::table root;
   try {
     root = toml::parse(spec.source_text, file.string());
@@ -483,6 +488,28 @@ double nominal_value(const std::string& parameter, const Scenario& nominal, cons
   // An inserted number (a wind the case lacks) starts from its reader's default.
   const ScenarioParameter* p = reference::find_parameter(nominal, parameter);
   return p ? p->nominal : std::nan("");
+}
+
+Variant select_variant(const VariantSpec& spec, const std::string& spec_label, const std::string& case_id,
+                       std::optional<long> sample, std::optional<std::size_t> variant) {
+  const std::vector<Variant> variants = expand(spec);
+  const Variant* chosen = nullptr;
+  for (const Variant& v : variants) {
+    if (variant ? v.index == *variant : (v.case_id == case_id && v.sample == sample.value_or(-1))) {
+      chosen = &v;
+      break;
+    }
+  }
+  if (!chosen)
+    throw std::invalid_argument(spec_label + ": no variant " +
+                                (variant ? std::to_string(*variant)
+                                         : "of case " + case_id + " with sample " + std::to_string(sample.value_or(-1))) +
+                                " (" + std::to_string(variants.size()) + " variants, samples 0.." +
+                                std::to_string(spec.samples > 0 ? spec.samples - 1 : 0) + ")");
+  if (chosen->case_id != case_id)
+    throw std::invalid_argument(spec_label + ": variant " + std::to_string(chosen->index) + " is of case " +
+                                chosen->case_id + ", not " + case_id);
+  return *chosen;
 }
 
 std::vector<std::string> beyond_initial_state(const VariantSpec& spec, const Variant& v) {

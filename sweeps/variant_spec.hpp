@@ -75,6 +75,10 @@ struct VariantSpec {
 // Validated (validate) before it is returned.
 VariantSpec read_variant_spec(const std::filesystem::path& file, const reference::Catalog& catalog,
                               const std::filesystem::path& data_dir);
+// The same from text already read (the Python module's dict specs): as if
+// `file` held it (messages name it; the name defaults to its stem).
+VariantSpec read_variant_spec_text(const std::filesystem::path& file, std::string text,
+                                   const reference::Catalog& catalog, const std::filesystem::path& data_dir);
 // Checks every value of a spec, read or built in code (CLI options): each
 // grid value is one the case's kind honours (flight_kind.hpp) and each
 // dispersion names a number that the case's flight uses, a scenario number
@@ -121,6 +125,12 @@ std::pair<Scenario, RunSettings> materialize(const VariantSpec& spec, const Vari
 // case inserts (a wind it lacks), the reader's default. NaN for a parameter
 // the case does not know.
 double nominal_value(const std::string& parameter, const Scenario& nominal, const std::filesystem::path& data_dir);
+
+// The variant `sixdof ic --spec` shows: index `variant` when given, else
+// Monte-Carlo sample `sample` (without: the first variant) of case_id; it
+// must be of case_id. std::invalid_argument naming spec_label otherwise.
+Variant select_variant(const VariantSpec& spec, const std::string& spec_label, const std::string& case_id,
+                       std::optional<long> sample, std::optional<std::size_t> variant);
 
 std::vector<std::string> beyond_initial_state(const VariantSpec& spec, const Variant& v);
 

@@ -30,3 +30,18 @@ add_test(NAME LaneKernelObjects.ExportOnlyTheirIsaNamespace
 add_test(NAME StoreLayout.ReadWithH5py
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/batch/store_layout_h5py.py $<TARGET_FILE:sixdof>
                  ${SIXDOF_DEFAULT_DATA_DIR} ${SIXDOF_CASES_DIR})
+
+# The Python module (python/, docs/python.md) with pytest (Debian
+# python3-pytest), checked against the CLI of this build: one ctest per file.
+if(TARGET _sixdof)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import pytest" RESULT_VARIABLE SIXDOF_NO_PYTEST OUTPUT_QUIET ERROR_QUIET)
+  if(SIXDOF_NO_PYTEST)
+    message(STATUS "sixdof: Python tests not registered (${Python3_EXECUTABLE} has no pytest: python3-pytest)")
+  else()
+    foreach(t run errors batch threads interrupt_resume)
+      add_test(NAME Python.${t}
+               COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${CMAKE_BINARY_DIR}/python SIXDOF_CLI=$<TARGET_FILE:sixdof>
+                       ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${t}.py)
+    endforeach()
+  endif()
+endif()

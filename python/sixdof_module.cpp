@@ -530,7 +530,20 @@ py::dict store_signal(const std::string& path, const std::string& case_id, const
   d["unit"] = at == rows.layout.signals.end() ? std::string() : rows.layout.units[at - rows.layout.signals.begin()];
   d["time"] = array(rows.layout.time_s);
   d["variant"] = py::array_t<std::int64_t>(rows.variant_of_row.size(), rows.variant_of_row.data());
+  return d;
+}
+
+py::dict store_case(const std::string& path, const std::string& case_id) {
+  batch::CaseRows rows;
+  {
+    py::gil_scoped_release release;
+    rows = batch::StoreReader(path).case_rows(case_id);
+  }
+  py::dict d;
   d["signals"] = rows.layout.signals;
+  d["units"] = rows.layout.units;
+  d["time"] = array(rows.layout.time_s);
+  d["variant"] = py::array_t<std::int64_t>(rows.variant_of_row.size(), rows.variant_of_row.data());
   return d;
 }
 
@@ -621,6 +634,7 @@ PYBIND11_MODULE(_sixdof, m) {
   m.def("run_batch", &run_batch, py::arg("command"), py::arg("spec_file"), py::arg("spec_text"), py::arg("out"));
   m.def("store_info", &store_info, py::arg("path"));
   m.def("store_signal", &store_signal, py::arg("path"), py::arg("case"), py::arg("name"));
+  m.def("store_case", &store_case, py::arg("path"), py::arg("case"));
   m.def("store_history", &store_history, py::arg("path"), py::arg("variant"));
   m.def("store_stats_csv", &store_stats_csv, py::arg("path"));
   m.def("store_summary_csv", &store_summary_csv, py::arg("path"));

@@ -300,6 +300,11 @@ class Store:
         and ``nominal/P`` (what it is added to), in P's unit."""
         return _table(self._info()["variants"], self._frame)
 
+    def signals(self, case):
+        """The signals stored for a case: dict name -> unit."""
+        c = _sixdof.store_case(self.path, case)
+        return dict(zip(c["signals"], c["units"]))
+
     def signal(self, case, name):
         """``Signal``: the [variant x time] values of one signal of a case,
         with its unit and record times."""

@@ -11,7 +11,7 @@ target_compile_definitions(_sixdof PRIVATE
 set(SIXDOF_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/sixdof)
 set_target_properties(_sixdof PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${SIXDOF_PYTHON_PACKAGE_DIR})
 # The static libraries end up in a shared object: position-independent code.
-foreach(lib sixdof_batch sixdof_sweeps sixdof_reference sixdof_outputs sixdof_io sixdof_core)
+foreach(lib sixdof_batch sixdof_sweeps sixdof_reference sixdof_outputs sixdof_io sixdof_core sixdof_daveml)
   set_target_properties(${lib} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endforeach()
 

@@ -23,6 +23,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "batch/batch_runner.hpp"
@@ -585,6 +586,7 @@ PYBIND11_MODULE(_sixdof, m) {
   // builtin it is a kind of (an unknown case is a ValueError, a store that
   // cannot be read an OSError).
   static py::exception<std::exception> error(m, "Error", PyExc_Exception);
+  error.attr("__module__") = "sixdof";  // as the package shows it (sixdof.Error)
   auto kind = [&](const char* name, PyObject* builtin) {
     py::tuple bases = py::make_tuple(error, py::handle(builtin));
     return py::reinterpret_steal<py::object>(

@@ -944,6 +944,15 @@ StoreReader::StoreReader(const fs::path& file) : impl_(std::make_unique<Impl>(fi
   Impl& m = *impl_;
   m.fid = open_store(m.api, file, H5F_ACC_RDONLY);
   m.view = read_view(m.api, m.fid.get());
+  // An unfinished store always has its journal (create() makes it first),
+  // but for the instant of finalize() between the finished file's rename
+  // over this one and the journal's removal: a reader that opened the
+  // store before the rename and looks for the journal after it would see
+  // nothing stored. It reads the finished store instead.
+  if (!m.view.complete && !fs::exists(journal_path(file))) {
+    m.fid = open_store(m.api, file, H5F_ACC_RDONLY);
+    m.view = read_view(m.api, m.fid.get());
+  }
   m.record_of_chunk.assign(m.view.chunks.size(), -1);
   if (!m.view.complete && fs::exists(journal_path(file))) {
     m.journal.emplace(Journal::open(journal_path(file), m.view.store_id, false));

@@ -50,13 +50,13 @@ def cases(**options):
 
 class Result(Mapping):
     """One recorded run: a mapping from signal name (NESC names, the unit in
-    the name: ``altitudeMsl_ft``) to a float64 array over ``time``.
+    the name: ``altitudeMsl_ft``) to a float64 array over ``time``; the keys
+    are the columns of the run's NESC CSV, ``time`` first.
 
     Attributes:
       case: the case id.
-      time: record times [s] (also ``result["time"]`` when the case records
-        a ``time`` column, as every NESC case does).
-      units: dict signal name -> unit ("ft", "deg", "deg_s", ...).
+      time: record times [s] (``result["time"]``).
+      units: dict signal name -> unit ("ft", "deg", "deg_s", ...; "s" for time).
       ok: False when the run failed (what was recorded before is kept).
       status: "ok" or why the run failed (the CLI's .h5 ``status``).
       settings: the implementation choices as run: integrator, step_s [s]
@@ -71,10 +71,12 @@ class Result(Mapping):
     """
 
     def __init__(self, raw, case=None, settings=None):
-        self._names = list(raw["names"])
-        self._columns = dict(zip(self._names, raw["columns"]))
-        self.units = dict(zip(self._names, raw["units"]))
+        self._signals = list(raw["names"])
         self.time = raw["time"]
+        # "time" first, as in the NESC CSV files (and `sixdof run`'s).
+        self._names = ["time"] + self._signals
+        self._columns = dict(zip(self._names, [self.time] + list(raw["columns"])))
+        self.units = dict(zip(self._names, ["s"] + list(raw["units"])))
         self.case = raw.get("case", case)
         self.ok = raw.get("ok", True)
         self.status = raw.get("status", "ok")
@@ -97,11 +99,11 @@ class Result(Mapping):
         return len(self._names)
 
     def __repr__(self):
-        return f"<sixdof.Result {self.case}: {self.status}, {len(self._names)} signals x {len(self.time)} records>"
+        return f"<sixdof.Result {self.case}: {self.status}, {len(self._signals)} signals x {len(self.time)} records>"
 
     def _history(self):
-        return {"names": self._names, "units": [self.units[n] for n in self._names], "time": self.time,
-                "columns": [self._columns[n] for n in self._names]}
+        return {"names": self._signals, "units": [self.units[n] for n in self._signals], "time": self.time,
+                "columns": [self._columns[n] for n in self._signals]}
 
 
 def run(case, **options):

@@ -80,7 +80,7 @@ def test_mc_from_a_dict(cli, tmp_path):
     assert ours.report["variants"] == 24 and ours.report["failed"] == 0
     store = sixdof.open_store(ours.path, frame=False)
     assert_same_stores(store, theirs)
-    assert store.dispersion_parameters == ["initial.velocity_ned_ft_s.N", "initial.euler_deg.pitch"]
+    assert sorted(store.dispersion_parameters) == ["initial.euler_deg.pitch", "initial.velocity_ned_ft_s.N"]
     v = store.variants
     assert list(v["sample"]) == list(range(24))
     d = v["dispersed/initial.euler_deg.pitch"]

@@ -87,6 +87,7 @@ def test_interrupt_then_resume_while_reading(cli, tmp_path):
     assert resume.returncode == 0, resume.stderr.read()
     counts = [c for c, _ in seen]
     assert counts == sorted(counts) and counts[0] >= done
+    print("reads during the resume:", len(seen), "stored at each:", counts)
     assert any(not complete for _, complete in seen), "no read happened while the resume ran"
     final = sixdof.open_store(store, frame=False)
     assert final.complete and (final.variants["status"] == "ok").all()

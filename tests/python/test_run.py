@@ -17,6 +17,7 @@ def check_same_as_cli(cli, tmp_path, case, options, cli_args):
     for name, column in expected.items():
         assert_bitwise_equal(r[name], column, f"{case} {name}")
     assert_bitwise_equal(r.time, expected["time"], f"{case} time")
+    assert r.units["time"] == "s"
     return r
 
 
@@ -56,7 +57,8 @@ def test_ic_is_the_cli_ic(cli):
     spec = "sweeps/examples/atmos-09-mc.toml"
     from conftest import ROOT
     text = run_cli(cli, "ic", "atmos-09", "--spec", ROOT / spec, "--sample", 17, "--format", "json").stdout
-    assert sixdof.ic("atmos-09", spec=ROOT / spec, sample=17) == json.loads(text)
+    with pytest.warns(UserWarning, match="variant 17 also changes aero.CD, inertia.XMASS"):  # the CLI's note
+        assert sixdof.ic("atmos-09", spec=ROOT / spec, sample=17) == json.loads(text)
 
 
 def test_cases_is_the_catalog(cli):

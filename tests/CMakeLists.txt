@@ -38,7 +38,7 @@ if(TARGET _sixdof)
   if(SIXDOF_NO_PYTEST)
     message(STATUS "sixdof: Python tests not registered (${Python3_EXECUTABLE} has no pytest: python3-pytest)")
   else()
-    foreach(t spec run errors batch threads interrupt_resume)
+    foreach(t spec run errors batch threads interrupt_resume example)
       add_test(NAME Python.${t}
                COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${CMAKE_BINARY_DIR}/python SIXDOF_CLI=$<TARGET_FILE:sixdof>
                        ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${t}.py)

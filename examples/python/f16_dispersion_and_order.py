@@ -4,9 +4,9 @@
 1. A Monte-Carlo of the F-16's altitude capture (case 13.1) from a dict
    spec: the dispersion of the altitude over time as percentiles, and a plot
    of it (matplotlib, when installed).
-2. A sweep of the fixed-step integrators over four step sizes on case 9
-   (the eastward cannonball): the observed order of each, fitted from the
-   end-state errors against a run at a step 25 times smaller.
+2. A sweep of the fixed-step integrators over four step sizes on case 2
+   (the tumbling brick): the observed order of each, fitted from the
+   end-state errors against an rk4 run at a step 25 times smaller.
 
 Run from the checkout after building (cmake --build build):
     PYTHONPATH=build/python /usr/bin/python3 examples/python/f16_dispersion_and_order.py -o out/py
@@ -39,13 +39,14 @@ F16_MC = {
 }
 
 INTEGRATORS = ["euler", "rk2", "rk3", "rk4"]
-STEPS_S = [0.1, 0.05, 0.025, 0.0125]  # each divides case 9's record interval
-REFERENCE_STEP_S = 0.0005             # rk4's error there is ~1e-7 of its error at 0.0125 s
+STEPS_S = [0.1, 0.05, 0.025, 0.0125]  # each divides the case's record interval (0.1 s)
+REFERENCE_STEP_S = 0.0005             # rk4's error there is (1/25)^4 ~ 3e-6 of its error at 0.0125 s
 
 
 def f16_dispersion(out_dir, samples, threads):
     spec = dict(F16_MC, monte_carlo=dict(F16_MC["monte_carlo"], samples=samples))
-    store = sixdof.mc(spec, os.path.join(out_dir, "f16-mc.h5"), threads=threads, force=True)  # force: a rerun replaces it
+    # A rerun replaces the store it made before (force, the CLI's --force).
+    store = sixdof.mc(spec, os.path.join(out_dir, "f16-mc.h5"), threads=threads, force=True)
     print(f"F-16 Monte-Carlo: {store.report['ok']} of {store.report['variants']} samples ok, "
           f"{store.report['wall_s']:.1f} s")
     alt = store.signal("atmos-13p1", "altitudeMsl_ft")  # [sample x time], ft
@@ -78,30 +79,30 @@ def f16_dispersion(out_dir, samples, threads):
 
 
 def observed_orders(out_dir, threads):
-    spec = {"name": "atmos-09-order", "cases": ["atmos-09"],
+    spec = {"name": "atmos-02-order", "cases": ["atmos-02"],
             "grid": {"integrator": INTEGRATORS, "step_s": STEPS_S}}
-    store = sixdof.sweep(spec, os.path.join(out_dir, "atmos-09-order.h5"), threads=threads, force=True)
-    # End state: the geodetic position, as a distance in ft (altitude, and
-    # latitude and longitude through the Earth's radius: a small-angle
-    # distance is enough to compare errors).
-    names = ["altitudeMsl_ft", "latitude_deg", "longitude_deg"]
-    reference = sixdof.run("atmos-09", integrator="rk4", step_s=REFERENCE_STEP_S)
-    ft_per_deg = np.deg2rad(1.0) * 20925646.3  # WGS-84 equatorial radius [ft]
-    scale = np.array([1.0, ft_per_deg, ft_per_deg])
-    end = {n: store.signal("atmos-09", n).values[:, -1] for n in names}
+    store = sixdof.sweep(spec, os.path.join(out_dir, "atmos-02-order.h5"), threads=threads, force=True)
+    # End state: the body rates of the tumbling brick (torque-free, so they
+    # do not depend on the position: its rounding, ~1e-8 ft of 2e7 ft, would
+    # hide rk4's error at the small steps).
+    names = ["bodyAngularRateWrtEi_deg_s_Roll", "bodyAngularRateWrtEi_deg_s_Pitch", "bodyAngularRateWrtEi_deg_s_Yaw"]
+    reference = sixdof.run("atmos-02", integrator="rk4", step_s=REFERENCE_STEP_S)
     ref = np.array([reference[n][-1] for n in names])
+    end = np.stack([store.signal("atmos-02", n).values[:, -1] for n in names], axis=1)  # [variant x 3], deg/s
     variants = store.variants
     integrator = np.asarray(variants["integrator"])
     step = np.asarray(variants["step_s"])
-    print("\nObserved order on case 9 (end-state position error vs step; reference rk4 at "
+    print("\nObserved order on case 2 (end-state body-rate error vs step; reference rk4 at "
           f"{REFERENCE_STEP_S} s):")
+    orders = {}
     for name in INTEGRATORS:
         rows = np.flatnonzero(integrator == name)
-        err = np.array([np.linalg.norm((np.array([end[n][r] for n in names]) - ref) * scale) for r in rows])
-        h = step[rows]
+        err = np.linalg.norm(end[rows] - ref, axis=1)
         # Least squares on log(err) = p log(h) + c.
-        order, _ = np.polyfit(np.log(h), np.log(err), 1)
-        print(f"  {name:6s} errors " + ", ".join(f"{e:.2e} ft" for e in err) + f"  -> order {order:.2f}")
+        order, _ = np.polyfit(np.log(step[rows]), np.log(err), 1)
+        print(f"  {name:6s} errors " + ", ".join(f"{e:.2e}" for e in err) + f" deg/s  -> order {order:.2f}")
+        orders[name] = order
+    return orders
 
 
 def main():

@@ -102,6 +102,8 @@ class Options {
     return v->cast<bool>();
   }
 
+  const std::string& function() const { return function_; }
+
   // Unknown options: one ValueError naming every one of them.
   void finish() const {
     std::vector<std::string> unknown;
@@ -158,7 +160,12 @@ RunChoice run_choice(Options& o) {
     } else {
       throw py::type_error(std::string("option '") + axis.key + "' must be a str or a number");
     }
-    r.grid[axis.id] = sweeps::canonical_value(axis, text);  // the CLI's check: std::invalid_argument naming it
+    try {
+      r.grid[axis.id] = sweeps::canonical_value(axis, text);  // the CLI's check of --integrator, --step, ...
+    } catch (const std::invalid_argument& e) {
+      // Named as the CLI names it ("run: --step: step '-1': must be ..."), by the keyword.
+      throw std::invalid_argument(o.function() + ": " + axis.key + ": " + e.what());
+    }
   }
   r.stop_outside_tables = o.flag("stop_outside_tables");
   return r;

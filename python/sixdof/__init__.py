@@ -59,10 +59,10 @@ class Result(Mapping):
       units: dict signal name -> unit ("ft", "deg", "deg_s", ...; "s" for time).
       ok: False when the run failed (what was recorded before is kept).
       status: "ok" or why the run failed (the CLI's .h5 ``status``).
-      settings: the implementation choices as run: integrator, step_s [s]
-        (the case's own step when not given), atmosphere, gravity_direction,
-        trim_definition, inertia_rate_term, control_law,
-        stop_outside_tables, and ``description`` (the CLI's one line).
+      settings: the implementation choices as run: each run option's value
+        as the CLI takes it (integrator, atmosphere, ...), step_s [s] (the
+        case's own step when not given), stop_outside_tables, and
+        ``description`` (the CLI's one line).
       initial_conditions: the initial state in every frame with the
         constants (as ``sixdof ic --format json``), or None when it cannot
         be built (``initial_conditions_error`` says why).
@@ -110,18 +110,22 @@ def run(case, **options):
     """Runs one case as ``sixdof run CASE`` does (bit for bit the same
     numbers as its CSV and .h5) and returns a ``Result``.
 
-    Options (the CLI's; defaults are its defaults):
+    Options (the CLI's run options, named by their grid axis,
+    sweeps/grid_axes.hpp; a str as the CLI takes it, or a number):
       integrator: "euler", "rk2", "rk3", "rk4" (default), "abm4", "dp54",
         "rkf78".
-      step_s: integration step [s] (initial step of dp54/rkf78); default the
-        case's own (0.005 s atmospheric, 1 s orbital).
+      step_s: integration step [s] (initial step of dp54/rkf78); default 0,
+        the case's own (0.005 s atmospheric, 1 s orbital).
       atmosphere: "equations" (default), "table-1000m", "table-<step>m",
         "table:<metres,...>", with the CLI's "+..." suffixes.
       gravity_direction: "full" (default) or "geocentric".
+      recording_lag_frames: recording lag in integration frames (default 0).
+      upper_atmosphere: the air above 86 km (case 17): "standard",
+        "vacuum", "isothermal".
       trim_definition: "hold-local-level" (default),
         "follow-earth-curvature-pitch", "zero-inertial-rate".
-      inertia_rate_term: case 17: "omitted" (default), "half", "full".
       control_law: "step" (default), "continuous" or a frame [s].
+      inertia_rate_term: case 17: "omitted" (default), "half", "full".
       stop_outside_tables: bool.
       ic: path of an initial-conditions file (``sixdof ic --format toml``,
         every run's ``<case>.ic.toml``) to start from (the CLI's ``--ic``).

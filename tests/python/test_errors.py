@@ -14,15 +14,18 @@ def test_unknown_case_is_the_cli_message(cli, tmp_path):
 
 
 def test_bad_option_value_is_the_cli_message(cli, tmp_path):
-    for options, args in [({"integrator": "rk5"}, ["--integrator", "rk5"]),
-                          ({"atmosphere": "tabel-1000m"}, ["--atmosphere", "tabel-1000m"]),
-                          ({"step_s": -0.01}, ["--step", "-0.01"]),
-                          ({"gravity_direction": "radial"}, ["--gravity-direction", "radial"])]:
+    # The CLI names the option ("run: --step: <why> (sixdof run --help)"), the module the keyword.
+    for key, value, option in [("integrator", "rk5", "--integrator"), ("atmosphere", "tabel-1000m", "--atmosphere"),
+                               ("step_s", -0.01, "--step"), ("gravity_direction", "radial", "--gravity-direction"),
+                               ("control_law", "sometimes", "--control-law")]:
         with pytest.raises(sixdof.InputError) as e:
-            sixdof.run("atmos-09", **options)
-        p = run_cli(cli, "run", "atmos-09", "-o", tmp_path, *args, check=False)
+            sixdof.run("atmos-09", **{key: value})
+        p = run_cli(cli, "run", "atmos-09", "-o", tmp_path, option, value, check=False)
         assert p.returncode == 2
-        assert str(e.value) == cli_error(p), options
+        prefix = f"run: {key}: "
+        assert str(e.value).startswith(prefix), str(e.value)
+        why = str(e.value)[len(prefix):]
+        assert cli_error(p) == f"run: {option}: {why} (sixdof run --help)"
 
 
 def test_unknown_options_are_named():
@@ -33,8 +36,10 @@ def test_unknown_options_are_named():
     assert "unknown option 'stepsize'" in message
     with pytest.raises(ValueError, match="unknown option 'thread'"):
         sixdof.mc({"cases": ["atmos-09"]}, "x.h5", thread=2)
-    with pytest.raises(TypeError, match="option 'step_s' must be a number"):
-        sixdof.run("atmos-09", step_s="0.01")
+    with pytest.raises(TypeError, match="option 'step_s' must be a str or a number"):
+        sixdof.run("atmos-09", step_s=[0.01])
+    with pytest.raises(TypeError, match="option 'ic' must be a str"):
+        sixdof.run("atmos-09", ic=3)
 
 
 def test_missing_data_directory(cli, tmp_path):

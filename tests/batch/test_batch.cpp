@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -323,6 +324,34 @@ TEST(Batch, KilledMidwayThenResumedEqualsUninterrupted) {
   batch::run_batch(s, catalog(), SIXDOF_TEST_DATA_DIR, d / "clean.h5", quiet(2));
   std::string diff;
   EXPECT_TRUE(batch::results_equal(d / "killed.h5", d / "clean.h5", &diff)) << diff;
+  fs::remove_all(d);
+}
+
+// BatchOptions::cancel (the Python module's Ctrl-C): set before the batch
+// starts, no chunk runs; run_batch throws BatchCancelled naming the store,
+// which stays resumable and then equals an uninterrupted run.
+TEST(Batch, CancelledLeavesAResumableStore) {
+  const fs::path d = temp_dir("cancel");
+  const auto s = sweeps::read_variant_spec(write_file(d, "mc.toml", mc_spec(20)), catalog(), SIXDOF_TEST_DATA_DIR);
+  std::atomic<bool> cancel{true};
+  batch::BatchOptions o = quiet(2);
+  o.cancel = &cancel;
+  try {
+    batch::run_batch(s, catalog(), SIXDOF_TEST_DATA_DIR, d / "cancelled.h5", o);
+    FAIL() << "a cancelled batch returned";
+  } catch (const batch::BatchCancelled& e) {
+    EXPECT_NE(std::string(e.what()).find("cancelled.h5: interrupted with 0 of 20 variants stored"), std::string::npos)
+        << e.what();
+  }
+  const auto stored = batch::read_variants(d / "cancelled.h5");
+  ASSERT_EQ(stored.size(), 20u);
+  EXPECT_FALSE(batch::StoreReader(d / "cancelled.h5").complete());
+  batch::BatchOptions resume = quiet(2);
+  resume.resume = true;
+  EXPECT_EQ(batch::run_batch(s, catalog(), SIXDOF_TEST_DATA_DIR, d / "cancelled.h5", resume).ok, 20u);
+  batch::run_batch(s, catalog(), SIXDOF_TEST_DATA_DIR, d / "clean.h5", quiet(2));
+  std::string diff;
+  EXPECT_TRUE(batch::results_equal(d / "cancelled.h5", d / "clean.h5", &diff)) << diff;
   fs::remove_all(d);
 }
 

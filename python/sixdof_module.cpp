@@ -81,13 +81,6 @@ class Options {
     throw py::type_error(function_ + ": option '" + name + "' must be a str, not " +
                          std::string(py::str(v->get_type().attr("__name__"))));
   }
-  std::optional<double> number(const std::string& name) {
-    const auto v = take(name);
-    if (!v) return std::nullopt;
-    if (py::isinstance<py::bool_>(*v) || !py::isinstance(*v, py::module_::import("numbers").attr("Real")))
-      throw py::type_error(function_ + ": option '" + name + "' must be a number");
-    return v->cast<double>();
-  }
   std::optional<long> integer(const std::string& name) {
     const auto v = take(name);
     if (!v) return std::nullopt;

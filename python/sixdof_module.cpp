@@ -137,6 +137,15 @@ struct RunChoice {
   sweeps::GridPoint grid;
   bool stop_outside_tables = false;
   RunSettings settings() const { return sweeps::run_settings(grid, stop_outside_tables); }
+  // An option the case's kind does not use is refused, as the CLI refuses
+  // it for a case it names ("--trim-definition X: why"), named by keyword.
+  void refuse_unhonoured(const Scenario& s) const {
+    for (const sweeps::GridAxis& axis : sweeps::kGridAxes) {
+      if (!axis.run_option) continue;
+      const std::string why = sweeps::unhonoured(s, axis, grid[axis.id]);
+      if (!why.empty()) throw std::invalid_argument(std::string(axis.key) + " " + grid[axis.id] + ": " + why);
+    }
+  }
 };
 
 RunChoice run_choice(Options& o) {
@@ -253,6 +262,7 @@ py::dict run(const std::string& case_id, py::kwargs kwargs) {
     const fs::path data_dir = place.data_dir();
     const RunSettings settings = choice.settings();
     scenario = catalog.find_runnable(case_id);
+    choice.refuse_unhonoured(*scenario);
     // run --ic: start from the exact state of an initial-conditions file.
     if (ic_file) scenario->given_initial = reference::read_initial_state_file(*ic_file, *scenario);
     run = batch::run_case(*scenario, settings, data_dir);  // what `sixdof run` runs for each case
@@ -294,6 +304,7 @@ py::dict ic(const std::string& case_id, py::kwargs kwargs) {
   const fs::path data_dir = place.data_dir();
   Scenario scenario = catalog.find_runnable(case_id);
   RunSettings settings = choice.settings();
+  choice.refuse_unhonoured(scenario);
   std::string note;
   if (spec_file || spec_text) {
     // The variant exactly as a batch of this spec runs it (same draws), as `sixdof ic --spec`.

@@ -28,6 +28,15 @@ def test_bad_option_value_is_the_cli_message(cli, tmp_path):
         assert cli_error(p) == f"run: {option}: {why} (sixdof run --help)"
 
 
+def test_an_option_the_case_does_not_use_is_refused(cli, tmp_path):
+    # Case 9 is no aircraft: a trim definition would change nothing.
+    with pytest.raises(sixdof.InputError) as e:
+        sixdof.run("atmos-09", trim_definition="zero-inertial-rate")
+    p = run_cli(cli, "run", "atmos-09", "-o", tmp_path, "--trim-definition", "zero-inertial-rate", check=False)
+    assert p.returncode == 2
+    assert cli_error(p) == str(e.value).replace("trim_definition", "--trim-definition", 1)
+
+
 def test_unknown_options_are_named():
     with pytest.raises(ValueError) as e:
         sixdof.run("atmos-09", integrater="rk4", stepsize=0.01)

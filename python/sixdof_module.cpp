@@ -245,6 +245,24 @@ py::list cases(py::kwargs kwargs) {
   return out;
 }
 
+// A case as a run of it starts, checked in the CLI's order (catalog, case,
+// data directory, settings, options the case does not use).
+struct CaseSetup {
+  reference::Catalog catalog;
+  Scenario scenario;
+  fs::path data_dir;
+  RunSettings settings;
+};
+
+CaseSetup setup_case(const Place& place, const RunChoice& choice, const std::string& case_id) {
+  CaseSetup c{place.catalog(), {}, {}, {}};
+  c.scenario = c.catalog.find_runnable(case_id);
+  c.data_dir = place.data_dir();
+  c.settings = choice.settings();
+  choice.refuse_unhonoured(c.scenario);
+  return c;
+}
+
 py::dict run(const std::string& case_id, py::kwargs kwargs) {
   Options o("run", kwargs);
   const Place place(o);
@@ -254,20 +272,18 @@ py::dict run(const std::string& case_id, py::kwargs kwargs) {
   batch::CaseRun run;
   std::string ic_json, ic_error;
   double started = 0.0, finished = 0.0;
-  std::optional<Scenario> scenario;
+  std::optional<CaseSetup> c;
   {
     py::gil_scoped_release release;
     started = monotonic_s();
-    const reference::Catalog catalog = place.catalog();
-    const fs::path data_dir = place.data_dir();
-    const RunSettings settings = choice.settings();
-    scenario = catalog.find_runnable(case_id);
-    choice.refuse_unhonoured(*scenario);
+    c = setup_case(place, choice, case_id);
+    Scenario& scenario = c->scenario;
+    const fs::path& data_dir = c->data_dir;
     // run --ic: start from the exact state of an initial-conditions file.
-    if (ic_file) scenario->given_initial = reference::read_initial_state_file(*ic_file, *scenario);
-    run = batch::run_case(*scenario, settings, data_dir);  // what `sixdof run` runs for each case
+    if (ic_file) scenario.given_initial = reference::read_initial_state_file(*ic_file, scenario);
+    run = batch::run_case(scenario, c->settings, data_dir);  // what `sixdof run` runs for each case
     try {
-      ic_json = initial_conditions_text(initial_state_report(*scenario, run.settings, data_dir),
+      ic_json = initial_conditions_text(initial_state_report(scenario, run.settings, data_dir),
                                         InitialConditionsFormat::Json);
     } catch (const std::exception& e) {
       ic_error = e.what();  // a failing trim fails the run the same way (its status says so)
@@ -278,7 +294,7 @@ py::dict run(const std::string& case_id, py::kwargs kwargs) {
   d["case"] = case_id;
   d["ok"] = run.result.ok;
   d["status"] = run.result.status;
-  d["settings"] = settings_dict(choice, *scenario, run.settings);
+  d["settings"] = settings_dict(choice, c->scenario, run.settings);
   d["initial_conditions_json"] = ic_json;
   d["initial_conditions_error"] = ic_error;
   d["interval"] = py::make_tuple(started, finished);
@@ -300,11 +316,11 @@ py::dict ic(const std::string& case_id, py::kwargs kwargs) {
   if (variant && *variant < 0) throw std::invalid_argument("ic: variant must be >= 0");
   py::gil_scoped_release release;
   const InitialConditionsFormat f = initial_conditions_format_from_name(format);
-  const reference::Catalog catalog = place.catalog();
-  const fs::path data_dir = place.data_dir();
-  Scenario scenario = catalog.find_runnable(case_id);
-  RunSettings settings = choice.settings();
-  choice.refuse_unhonoured(scenario);
+  CaseSetup c = setup_case(place, choice, case_id);
+  const reference::Catalog& catalog = c.catalog;
+  const fs::path& data_dir = c.data_dir;
+  Scenario& scenario = c.scenario;
+  RunSettings& settings = c.settings;
   std::string note;
   if (spec_file || spec_text) {
     // The variant exactly as a batch of this spec runs it (same draws), as `sixdof ic --spec`.

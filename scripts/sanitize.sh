@@ -11,8 +11,9 @@ cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 dir=${SIXDOF_ASAN_DIR:-build-asan}
 # No Python module here: an ASan-instrumented extension needs the ASan
-# runtime preloaded into the (uninstrumented) interpreter, and the module
-# adds no code of its own worth that; the Release build tests it.
+# runtime preloaded into the (uninstrumented) interpreter. The library code
+# it calls is covered here through the C++ tests; the module's own binding
+# code is tested by the Release build's pytest suite only.
 nopython=-DSIXDOF_WITH_PYTHON=OFF
 if command -v clang++ >/dev/null && command -v clang >/dev/null; then
   cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang \

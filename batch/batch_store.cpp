@@ -359,7 +359,7 @@ void write_layout(const Api& api, hid_t fid, const View& v, bool complete) {
         break;
       case sweeps::GridColumn::Float64: {
         std::vector<double> x(n);
-        for (std::size_t i = 0; i < n; ++i) x[i] = std::stod(v.rows[i].grid[k]);
+        for (std::size_t i = 0; i < n; ++i) x[i] = sweeps::grid_number(v.rows[i].grid[k]);
         write_numbers(api, vg.get(), axis.key, H5T_NATIVE_DOUBLE, x, *axis.units ? axis.units : nullptr);
         break;
       }

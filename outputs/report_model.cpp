@@ -801,7 +801,8 @@ std::size_t choose_baseline(const std::vector<std::size_t>& variants, const std:
     const batch::VariantRow &ra = all.at(a).row, &rb = all.at(b).row;
     const std::string &ia_name = ra.grid[sweeps::GridAxisId::Integrator], &ib_name = rb.grid[sweeps::GridAxisId::Integrator];
     if (order(ia_name) != order(ib_name)) return order(ia_name) > order(ib_name);
-    const double ha = std::stod(ra.grid[sweeps::GridAxisId::Step]), hb = std::stod(rb.grid[sweeps::GridAxisId::Step]);
+    const double ha = sweeps::grid_number(ra.grid[sweeps::GridAxisId::Step]),
+                 hb = sweeps::grid_number(rb.grid[sweeps::GridAxisId::Step]);
     if (ha != hb) return ha < hb;
     return va && ia->second.worst_ratio < ib->second.worst_ratio;
   };

@@ -216,9 +216,18 @@ std::string grid_point_text(const GridPoint& point, std::string_view separator) 
 
 std::string grid_number_text(double value) { return io::shortest_number(value); }
 
+double grid_number(const std::string& text) {
+  // from_chars, not stod: stod throws out_of_range for a subnormal.
+  double v = 0.0;
+  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (text.empty() || ec != std::errc() || ptr != text.data() + text.size())
+    throw std::invalid_argument("'" + text + "' is not a number");
+  return v;
+}
+
 std::string canonical_value(const GridAxis& axis, const std::string& value) {
   axis.check(value);
-  return axis.column == GridColumn::Text ? value : grid_number_text(std::stod(value));
+  return axis.column == GridColumn::Text ? value : grid_number_text(grid_number(value));
 }
 
 }  // namespace sixdof::sweeps

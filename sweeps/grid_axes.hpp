@@ -108,6 +108,10 @@ std::string grid_point_text(const GridPoint& point, std::string_view separator =
 
 // The text of a number axis's value: shortest round-trip form.
 std::string grid_number_text(double value);
+// Its inverse, for any text grid_number_text writes (subnormals, inf and nan
+// included: a damaged store's column reads back as such); std::invalid_argument
+// for text that is not a number.
+double grid_number(const std::string& text);
 // A value as given (an option's "0.010") checked and in the grid's own
 // text ("0.01"); std::invalid_argument naming it otherwise.
 std::string canonical_value(const GridAxis& axis, const std::string& value);

@@ -80,9 +80,13 @@ TEST(GridAxes, SpecExpandsOverTheNewAxesInTheTablesOrder) {
 
 TEST(GridAxes, StoreKeepsEveryAxisColumnTyped) {
   const fs::path dir = test::fresh_temp_dir("grid_axes_store");
-  std::vector<batch::VariantRow> rows(2);
-  rows[0].case_id = rows[1].case_id = "c";
+  std::vector<batch::VariantRow> rows(3);
+  rows[0].case_id = rows[1].case_id = rows[2].case_id = "c";
   rows[1].index = 1;
+  rows[2].index = 2;
+  // What a damaged store's step column may read as: a subnormal (once
+  // refused by std::stod's range check, fuzz_store's finding).
+  rows[2].grid[GridAxisId::Step] = "5e-324";
   // A value other than the default on every axis of the second row.
   const char* values[] = {"dp54", "0.0025", "table-500m", "geocentric", "spreadsheet", "3", "isothermal",
                           "zero-inertial-rate", "0.02", "half"};
@@ -92,9 +96,10 @@ TEST(GridAxes, StoreKeepsEveryAxisColumnTyped) {
   const batch::StoreHeader header{"0", "test", "axes", "cases = [\"c\"]\n", 1, {}, ""};
   batch::BatchStore::create(dir / "s.h5", header, rows, cases).finalize(batch::RunAttributes{});
   const std::vector<batch::StoredVariant> back = batch::StoreReader(dir / "s.h5").variants();
-  ASSERT_EQ(back.size(), 2u);
+  ASSERT_EQ(back.size(), 3u);
   EXPECT_EQ(back[0].row.grid, sweeps::GridPoint{});
   EXPECT_EQ(back[1].row.grid, rows[1].grid);
+  EXPECT_EQ(back[2].row.grid, rows[2].grid);
   fs::remove_all(dir);
 }
 
